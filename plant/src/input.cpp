@@ -1,6 +1,7 @@
 // Validation of plant_input.json: every key is checked for presence, type and range, and
 // unknown keys are rejected. Messages: "FILE: key.path: expected ..., got VALUE".
 #include "odosil/plant/input.hpp"
+#include "odosil/plant/track.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -113,6 +114,7 @@ class Reader {
     }
   }
 
+  const std::string& file() const { return file_; }
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
@@ -429,13 +431,178 @@ static void read_track_sensor_maps(const Reader& r, const json& k, TrackParams& 
   }
 }
 
+// vehicle.full3d (optional; every key optional, the default is Vehicle3dParams' hs-bobo value).
+static void read_vehicle3d(const Reader& r, const json& v, Vehicle3dParams& P) {
+  const std::string p = "vehicle.full3d";
+  const json& j = r.sub(v, "vehicle", "full3d",
+                        {"carbody_mass_kg", "carbody_inertia_kgm2", "wheelset_mass_kg", "wheelset_inertia_kgm2",
+                         "bogie_inertia_kgm2", "bogie_distance_m", "bogie_wheelbase_m", "carbody_cg_height_m",
+                         "bogie_cg_height_m", "secondary_height_m", "traction_rod_height_m", "coupler_height_m",
+                         "coupler_half_length_m", "primary_half_spacing_m", "secondary_half_spacing_m",
+                         "yaw_damper_half_spacing_m", "primary_k_N_per_m", "primary_c_Ns_per_m",
+                         "secondary_k_N_per_m", "secondary_c_Ns_per_m", "secondary_lateral_damper_Ns_per_m",
+                         "bump_stop_clearance_m", "bump_stop_k_N_per_m", "anti_roll_bar_Nm_per_rad",
+                         "yaw_damper_Ns_per_m", "yaw_damper_blow_off_N", "traction_rod_k_N_per_m",
+                         "traction_rod_c_Ns_per_m", "young_modulus_Pa", "poisson_ratio", "shear_modulus_Pa",
+                         "kalker_c11", "kalker_c22", "rail_inclination"});
+  auto num = [&](const char* key, double& out, double lo, double hi, bool lo_open) {
+    if (j.contains(key)) out = r.number(j, p, key, lo, hi, lo_open);
+  };
+  auto vec = [&](const char* key, double* out, std::size_t n, double lo, double hi) {
+    if (!j.contains(key)) return;
+    const json& a = r.array(j, p, key, n, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string pi = Reader::join(p, key) + "[" + std::to_string(i) + "]";
+      std::string expected = "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+      if (!a[i].is_number() || !std::isfinite(a[i].get<double>()) || a[i].get<double>() < lo || a[i].get<double>() > hi)
+        r.fail(pi, expected, &a[i]);
+      out[i] = a[i].get<double>();
+    }
+  };
+  num("carbody_mass_kg", P.carbody_mass_kg, 0.0, kInf, true);
+  vec("carbody_inertia_kgm2", P.carbody_inertia_kgm2, 3, 1e-3, 1e9);
+  num("wheelset_mass_kg", P.wheelset_mass_kg, 0.0, kInf, true);
+  vec("wheelset_inertia_kgm2", P.wheelset_inertia_kgm2, 2, 1e-3, 1e7);
+  vec("bogie_inertia_kgm2", P.bogie_inertia_kgm2, 3, 1e-3, 1e8);
+  if (j.contains("bogie_distance_m")) P.bogie_half_distance_m = 0.5 * r.number(j, p, "bogie_distance_m", 0.0, 100.0, true);
+  if (j.contains("bogie_wheelbase_m")) P.half_wheelbase_m = 0.5 * r.number(j, p, "bogie_wheelbase_m", 0.0, 10.0, true);
+  num("carbody_cg_height_m", P.carbody_cg_height_m, 0.0, 10.0, true);
+  num("bogie_cg_height_m", P.bogie_cg_height_m, 0.0, 5.0, true);
+  num("secondary_height_m", P.secondary_height_m, 0.0, 10.0, true);
+  num("traction_rod_height_m", P.traction_rod_height_m, 0.0, 10.0, true);
+  num("coupler_height_m", P.coupler_height_m, 0.0, 10.0, true);
+  num("coupler_half_length_m", P.coupler_half_length_m, 0.0, 100.0, true);
+  num("primary_half_spacing_m", P.primary_half_spacing_m, 0.0, 3.0, true);
+  num("secondary_half_spacing_m", P.secondary_half_spacing_m, 0.0, 3.0, true);
+  num("yaw_damper_half_spacing_m", P.yaw_damper_half_spacing_m, 0.0, 3.0, true);
+  vec("primary_k_N_per_m", P.primary_k_N_per_m, 3, 1.0, 1e12);
+  vec("primary_c_Ns_per_m", P.primary_c_Ns_per_m, 3, 0.0, 1e9);
+  vec("secondary_k_N_per_m", P.secondary_k_N_per_m, 3, 1.0, 1e12);
+  vec("secondary_c_Ns_per_m", P.secondary_c_Ns_per_m, 3, 0.0, 1e9);
+  num("secondary_lateral_damper_Ns_per_m", P.secondary_lateral_damper_Ns_per_m, 0.0, 1e9, false);
+  num("bump_stop_clearance_m", P.bump_stop_clearance_m, 0.0, 1.0, false);
+  num("bump_stop_k_N_per_m", P.bump_stop_k_N_per_m, 0.0, 1e12, false);
+  num("anti_roll_bar_Nm_per_rad", P.anti_roll_bar_Nm_per_rad, 0.0, 1e12, false);
+  num("yaw_damper_Ns_per_m", P.yaw_damper_Ns_per_m, 0.0, 1e9, false);
+  num("yaw_damper_blow_off_N", P.yaw_damper_blow_off_N, 0.0, 1e9, true);
+  num("traction_rod_k_N_per_m", P.traction_rod_k_N_per_m, 0.0, 1e12, true);
+  num("traction_rod_c_Ns_per_m", P.traction_rod_c_Ns_per_m, 0.0, 1e9, false);
+  num("young_modulus_Pa", P.young_modulus_Pa, 1e9, 1e12, false);
+  num("poisson_ratio", P.poisson_ratio, 0.0, 0.5, true);
+  num("shear_modulus_Pa", P.shear_modulus_Pa, 1e9, 1e12, false);
+  num("kalker_c11", P.kalker_c11, 0.0, 100.0, true);
+  num("kalker_c22", P.kalker_c22, 0.0, 100.0, true);
+  num("rail_inclination", P.rail_inclination, 0.0, 0.2, false);
+}
+
+// track.horizontal, track.vertical, track.irregularities (optional keys; docs/interfaces.md).
+static void read_track_geometry(const Reader& r, const json& k, TrackParams& t) {
+  if (k.contains("horizontal")) {
+    const json& a = r.array(k, "track", "horizontal", 1, 100000);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string p = "track.horizontal[" + std::to_string(i) + "]";
+      r.object(a[i], p, {"kind", "length_m", "end_curvature_1pm", "end_cant_m"});
+      const std::string kind = r.string(a[i], p, "kind");
+      AlignmentElement e;
+      if (kind == "straight") e.kind = AlignmentKind::kStraight;
+      else if (kind == "clothoid") e.kind = AlignmentKind::kClothoid;
+      else if (kind == "circular") e.kind = AlignmentKind::kCircular;
+      else r.fail(p + ".kind", "one of straight, clothoid, circular", &a[i]["kind"]);
+      e.length_m = r.number(a[i], p, "length_m", 0.0, 1e7, true);
+      e.end_curvature_1pm = r.number(a[i], p, "end_curvature_1pm", -1.0, 1.0);
+      e.end_cant_m = r.number(a[i], p, "end_cant_m", 0.0, 0.5);
+      t.horizontal.push_back(e);
+    }
+  }
+  if (k.contains("vertical")) {
+    const json& a = r.array(k, "track", "vertical", 1, 100000);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string p = "track.vertical[" + std::to_string(i) + "]";
+      r.object(a[i], p, {"station_m", "permille", "transition_radius_m"});
+      GradientBreak b;
+      b.station_m = r.number(a[i], p, "station_m", 0.0, 1e7);
+      b.permille = r.number(a[i], p, "permille", -100.0, 100.0);
+      b.transition_radius_m = r.number(a[i], p, "transition_radius_m", 0.0, 1e7);
+      t.vertical.push_back(b);
+    }
+  }
+  if (k.contains("irregularities")) {
+    static const char* const kChannels[4] = {"alignment", "vertical", "gauge", "cant"};
+    const json& ir = r.sub(k, "track", "irregularities", {"alignment", "vertical", "gauge", "cant"});
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (!ir.contains(kChannels[c])) continue;
+      const std::string p = std::string("track.irregularities.") + kChannels[c];
+      const json& ch = ir[kChannels[c]];
+      if (!ch.is_object()) r.fail(p, "an object", &ch);
+      const std::string kind = r.string(ch, p, "kind");
+      IrregularityChannelParams& cp = t.irregularities.channel[c];
+      if (kind == "none") {
+        r.object(ch, p, {"kind"});
+      } else if (kind == "pattern") {
+        r.object(ch, p, {"kind", "spacing_m", "samples_m", "start_m"});
+        cp.kind = IrregularityChannelParams::Kind::kPattern;
+        cp.pattern.spacing_m = r.number(ch, p, "spacing_m", 0.0, 100.0, true);
+        if (ch.contains("start_m")) cp.pattern.start_m = r.number(ch, p, "start_m", -1e7, 1e7);
+        const json& sm = r.array(ch, p, "samples_m", 2, 10000000);
+        for (std::size_t j = 0; j < sm.size(); ++j) {
+          const std::string pj = p + ".samples_m[" + std::to_string(j) + "]";
+          if (!sm[j].is_number() || !std::isfinite(sm[j].get<double>())) r.fail(pj, "a number", &sm[j]);
+          cp.pattern.samples_m.push_back(sm[j].get<double>());
+        }
+      } else if (kind == "psd") {
+        r.object(ch, p, {"kind", "A_m_rad", "omega_c_radpm", "omega_r_radpm", "lambda_min_m", "lambda_max_m",
+                         "n_components", "seed"});
+        cp.kind = IrregularityChannelParams::Kind::kPsd;
+        PsdSynthesisParams& q = cp.psd;
+        q.psd.A_m_rad = r.number(ch, p, "A_m_rad", 0.0, kInf, true);
+        q.psd.omega_c_radpm = r.number(ch, p, "omega_c_radpm", 0.0, kInf, true);
+        q.psd.omega_r_radpm = r.number(ch, p, "omega_r_radpm", 0.0, kInf, true);
+        q.lambda_min_m = r.number(ch, p, "lambda_min_m", 0.0, kInf, true);
+        q.lambda_max_m = r.number(ch, p, "lambda_max_m", 0.0, kInf, true);
+        q.n_components = static_cast<int>(r.integer(ch, p, "n_components", 1, 1000000));
+        q.seed = static_cast<std::uint64_t>(r.integer(ch, p, "seed", 0, std::numeric_limits<std::int64_t>::max()));
+      } else {
+        r.fail(p + ".kind", "one of none, pattern, psd", &ch["kind"]);
+      }
+    }
+  }
+}
+
+// The geometry and irregularity modules validate their own parameters (ParamError with the
+// key path inside the track object); here they are checked once at parse time, so a bad
+// track is an InputError (exit 2) naming the file and "track.<key path>".
+static void check_track_geometry(const std::string& file, const TrackParams& t) {
+  try {
+    const TrackGeometry g(track_geometry_params(t));
+    if (!t.horizontal.empty() && g.length_m() < t.length_m - 1e-6)
+      throw ParamError("horizontal", "expected elements covering track.length_m = " + std::to_string(t.length_m) +
+                                         " m, got " + std::to_string(g.length_m()) + " m in all");
+  } catch (const ParamError& e) {
+    std::string what = e.what();
+    // Without track.vertical the gradient zones are the vertical profile.
+    if (t.vertical.empty() && what.rfind("vertical[", 0) == 0) what.replace(0, 8, "gradient");
+    throw InputError(file + ": track." + what);
+  }
+  try {
+    const TrackIrregularity irr(t.irregularities);
+    (void)irr;
+  } catch (const ParamError& e) {
+    std::string what = e.what();  // "alignment.psd.lambda_min_m: ..." -> plant input key path
+    for (const char* sub : {".psd.", ".pattern."}) {
+      const std::size_t at = what.find(sub);
+      if (at != std::string::npos && at < what.find(':')) what.replace(at, std::string(sub).size(), ".");
+    }
+    throw InputError(file + ": track.irregularities." + what);
+  }
+}
+
 // sensors.radar, sensors.btm, sensors.gnss (optional keys; present = fitted).
 static void read_radar_btm_gnss(const Reader& r, const json& s, PlantInput& in) {
   if (s.contains("radar")) {
     const std::string p = "sensors.radar";
     const json& j = r.sub(s, "sensors", "radar",
                           {"rate_hz", "beam_angle_rad", "mounting_pitch_error_rad", "dual_beam",
-                           "noise_floor_mps", "noise_fraction", "min_speed_mps", "latency_s"});
+                           "noise_floor_mps", "noise_fraction", "min_speed_mps", "latency_s", "surfaces"});
     RadarParams& R = in.radar;
     R.enabled = true;
     R.rate_hz = r.number(j, p, "rate_hz", 20.0, 50.0);
@@ -446,6 +613,24 @@ static void read_radar_btm_gnss(const Reader& r, const json& s, PlantInput& in) 
     R.noise_fraction = r.number(j, p, "noise_fraction", 0.0, 0.1);
     R.min_speed_mps = r.number(j, p, "min_speed_mps", 0.0, 10.0);
     R.latency_s = r.number(j, p, "latency_s", 0.0, 1.0);
+    // sensors.radar.surfaces (optional, each surface optional): radar.hpp, sensor_params.hpp
+    if (j.contains("surfaces")) {
+      const std::string ps = p + ".surfaces";
+      const json& su = r.sub(j, p, "surfaces", {"ballast", "slab", "water", "snow"});
+      const std::pair<const char*, RadarSurface> names[] = {{"ballast", RadarSurface::kBallast},
+                                                            {"slab", RadarSurface::kSlab},
+                                                            {"water", RadarSurface::kWater},
+                                                            {"snow", RadarSurface::kSnow}};
+      for (const auto& [name, surf] : names) {
+        if (!su.contains(name)) continue;
+        const std::string pn = ps + "." + name;
+        const json& e = r.sub(su, ps, name, {"quality", "dropout_probability", "bias_fraction"});
+        RadarSurfaceProperties& sp = R.surfaces[static_cast<int>(surf)];
+        sp.quality = static_cast<int>(r.integer(e, pn, "quality", 0, 15));
+        sp.dropout_probability = r.number(e, pn, "dropout_probability", 0.0, 1.0);
+        sp.bias_fraction = r.number(e, pn, "bias_fraction", -0.5, 0.5);
+      }
+    }
   }
   if (s.contains("btm")) {
     const json& j = r.sub(s, "sensors", "btm", {"latency_s"});
@@ -485,7 +670,8 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
 
   // vehicle
   const json& v = r.sub(doc, "", "vehicle",
-                        {"name", "model", "mass_kg", "wheelsets", "davis", "traction", "brake", "contact"});
+                        {"name", "model", "mass_kg", "wheelsets", "davis", "traction", "brake", "contact",
+                         "min_curve_radius_m", "full3d"});
   in.vehicle.name = r.string(v, "vehicle", "name");
   if (v.contains("model")) {  // optional: "longitudinal" (default) or "full3d"
     const std::string model = r.string(v, "vehicle", "model");
@@ -585,6 +771,17 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
   in.vehicle.contact.B_s_per_m = r.number(c, "vehicle.contact", "B_s_per_m", 0.0, kInf);
   in.vehicle.contact.creep_stiffness_N = r.number(c, "vehicle.contact", "creep_stiffness_N", 0.0, kInf, true);
   in.vehicle.contact.v_reg_mps = r.number(c, "vehicle.contact", "v_reg_mps", 1e-4, 10.0);
+  if (v.contains("min_curve_radius_m"))
+    in.vehicle.min_curve_radius_m = r.number(v, "vehicle", "min_curve_radius_m", 1.0, 1e5);
+  if (v.contains("full3d")) read_vehicle3d(r, v, in.vehicle3d);
+  if (in.vehicle_model == VehicleModelKind::kFull3d) {
+    if (in.vehicle.wheelsets.size() != 4)
+      r.fail("vehicle.wheelsets", "4 wheelsets with vehicle.model full3d (Bo-Bo)", &v["wheelsets"]);
+    const double m_bogies = in.vehicle.mass_kg - in.vehicle3d.carbody_mass_kg - 4.0 * in.vehicle3d.wheelset_mass_kg;
+    if (!(m_bogies > 0.0))
+      r.fail("vehicle.mass_kg", "a mass above vehicle.full3d.carbody_mass_kg + 4 wheelset_mass_kg (the bogies weigh the rest)",
+             &v["mass_kg"]);
+  }
 
   // train
   const json& t = r.sub(doc, "", "train",
@@ -595,15 +792,25 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
 
   // track
   const json& k = r.sub(doc, "", "track", {"length_m", "gradient", "adhesion", "balises",
-                                           "radar_surface", "gnss_available"});
+                                           "radar_surface", "gnss_available", "horizontal", "vertical",
+                                           "irregularities"});
   in.track.length_m = r.number(k, "track", "length_m", 0.0, 1e7, true);
-  in.track.gradient = read_zones<GradientZone>(
-      r, k, "track", "gradient", "permille",
-      [&](const json& z, const std::string& p, GradientZone& out) {
-        out.permille = r.number(z, p, "permille", -100.0, 100.0);
-      });
+  if (k.contains("vertical") && k.contains("gradient"))
+    r.fail("track.gradient", "no gradient zones with track.vertical (one vertical profile)", &k["gradient"]);
+  if (!k.contains("vertical"))
+    in.track.gradient = read_zones<GradientZone>(
+        r, k, "track", "gradient", "permille",
+        [&](const json& z, const std::string& p, GradientZone& out) {
+          out.permille = r.number(z, p, "permille", -100.0, 100.0);
+        });
   in.track.adhesion = read_adhesion_zones(r, k, "track");
   read_track_sensor_maps(r, k, in.track);
+  read_track_geometry(r, k, in.track);
+  in.track.limits.min_radius_m = in.vehicle.min_curve_radius_m;
+  // The gradient zones accept +-100 permille (longitudinal model); track.vertical the
+  // geometry's default limit (40 permille).
+  if (in.track.vertical.empty()) in.track.limits.max_gradient_permille = 100.0;
+  check_track_geometry(r.file(), in.track);
 
   // driver
   const json& d = r.sub(doc, "", "driver", {"initial_speed_mps", "phases"});

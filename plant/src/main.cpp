@@ -1,5 +1,6 @@
 // odosil-plant: the longitudinal plant. See plant/README.md and docs/interfaces.md.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -12,8 +13,8 @@
 
 namespace {
 int usage(const char* why) {
-  std::fprintf(stderr, "odosil-plant: %s\nusage: odosil-plant --input FILE [--out FILE|-] [--lcm URL [--no-lockstep] [--realtime]]\n"
-                       "                    [--progress]   (at least one of --out, --lcm)\n"
+  std::fprintf(stderr, "odosil-plant: %s\nusage: odosil-plant --input FILE [--out FILE|-] [--lcm URL [--no-lockstep] [--realtime]\n"
+                       "                    [--lockstep-window EVENTS]] [--progress]   (at least one of --out, --lcm)\n"
                        "       odosil-plant --version\n", why);
   return 2;
 }
@@ -34,6 +35,13 @@ int main(int argc, char** argv) {
       lcm_opt.lockstep = false;
     } else if (a == "--realtime") {
       lcm_opt.realtime = true;
+    } else if (a == "--lockstep-window" && i + 1 < argc) {
+      // events the plant may publish beyond the runner's acknowledgements (lcm_link.hpp)
+      char* end = nullptr;
+      const long w = std::strtol(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0' || w < 0 || w > 100000)
+        return usage((std::string("--lockstep-window: expected a number of events in [0, 100000], got '") + argv[i] + "'").c_str());
+      lcm_opt.lockstep_window = static_cast<int>(w);
     } else if (a == "--lcm" && i + 1 < argc) {
       lcm_opt.url = argv[++i];
     } else if ((a == "--input" || a == "--out") && i + 1 < argc) {

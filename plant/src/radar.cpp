@@ -7,7 +7,7 @@
 
 namespace odosil::plant {
 
-RadarSurfaceProperties radar_surface_properties(RadarSurface s) {
+RadarSurfaceProperties default_radar_surface_properties(RadarSurface s) {
   switch (s) {
     case RadarSurface::kBallast: return {15, 0.0, 0.0};
     case RadarSurface::kSlab: return {7, 0.10, -0.005};
@@ -59,7 +59,7 @@ bool Radar::sample(double s_m, double v_mps, double pitch_rel_rad, CanPayload& f
   using K = SensorFault::Kind;
   const double t_s = static_cast<double>(next_ns_) * 1e-9;
   next_ns_ += period_ns_;
-  const RadarSurfaceProperties sp = radar_surface_properties(surface_at(s_m));
+  const RadarSurfaceProperties& sp = p_.surface(surface_at(s_m));
   const double z = prng_.normal();
   const bool surface_dropout = prng_.uniform_open01() < sp.dropout_probability;
   bool dropout = surface_dropout, outage = false;

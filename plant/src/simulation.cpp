@@ -120,11 +120,10 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
   RunResult result;
   const Track track(in.track);
   // vehicle.model: the longitudinal model (default) or the full 3D model (vehicle3d_model.hpp).
-  std::unique_ptr<TrackGeometry> geometry;
+  // The geometry (track.horizontal, track.vertical) and irregularities are built once in Track.
   std::unique_ptr<VehicleModel> model_ptr;
   if (in.vehicle_model == VehicleModelKind::kFull3d) {
-    geometry = std::make_unique<TrackGeometry>(track_geometry_params(in.track));
-    model_ptr = std::make_unique<Vehicle3dModel>(in.vehicle, in.train, track, *geometry, Vehicle3dParams(),
+    model_ptr = std::make_unique<Vehicle3dModel>(in.vehicle, in.train, track, track.geometry(), in.vehicle3d,
                                                  Vehicle3dSwitches(), in.imu.lever_arm_m);
   } else {
     model_ptr = std::make_unique<LongitudinalModel>(in.vehicle, in.train, track);
@@ -208,7 +207,8 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
   std::vector<BalisePassage> passages;      // this step's
   std::deque<odosil_lcm::balise_t> balise_truth;  // published in time order with the CAN frames
 
-  Integrator integ(system, n, kRelTol, model.abs_tolerances(), 0.5);
+  Integrator integ(system, n, kRelTol, model.abs_tolerances(), 0.5,
+                  in.vehicle_model == VehicleModelKind::kFull3d);  // structured solver (integrator.hpp)
   double t = 0.0;
   std::int64_t next_tick = 1;
   std::int64_t final_tick = -1;  // set when the last phase has finished

@@ -40,6 +40,16 @@ void Tachometer::set_faults(double tooth_error_sigma_rad, std::vector<SensorFaul
   const std::int64_t q = mod4(quarter_);
   level_true_[0] = level_out_[0] = (q == 0 || q == 1) ? 1 : 0;
   level_true_[1] = level_out_[1] = (q == 1 || q == 2) ? 1 : 0;
+  level_switch_s_.clear();
+  next_switch_ = 0;
+  for (const SensorFault& f : faults_) {
+    const bool line_fault = f.kind == SensorFault::Kind::kDead || f.kind == SensorFault::Kind::kStuck ||
+                            f.kind == SensorFault::Kind::kDeadChannel;
+    if (!line_fault || f.by_position) continue;
+    if (f.from > 0.0) level_switch_s_.push_back(f.from);
+    if (f.until > 0.0 && std::isfinite(f.until)) level_switch_s_.push_back(f.until);
+  }
+  std::sort(level_switch_s_.begin(), level_switch_s_.end());
   next_noise_s_.assign(faults_.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const SensorFault& f = faults_[i];
@@ -78,19 +88,7 @@ void Tachometer::true_edge(double t_s, std::uint8_t code) {
       if (f.kind == K::kMissingPulses && f.active(t_s, s) && prng_.uniform_open01() < f.probability)
         masked_[c] = true;
   }
-  int want[2] = {level_true_[0] != 0 && !masked_[0] ? 1 : 0, level_true_[1] != 0 && !masked_[1] ? 1 : 0};
-  for (const SensorFault& f : faults_) {
-    if (!f.active(t_s, s)) continue;
-    if (f.kind == K::kDeadChannel) want[f.channel] = level_out_[f.channel];
-    else if (f.kind == K::kDead) want[0] = want[1] = 0;
-    else if (f.kind == K::kStuck) { want[0] = level_out_[0]; want[1] = level_out_[1]; }
-  }
-  for (int ch : {c, 1 - c}) {
-    if (want[ch] != level_out_[ch]) {
-      level_out_[ch] = want[ch];
-      push(t_s, ch, want[ch]);
-    }
-  }
+  apply_levels(t_s, c);
   if (level == 0) {
     for (const SensorFault& f : faults_)
       if (f.kind == K::kExtraPulses && f.active(t_s, s) && prng_.uniform_open01() < f.probability &&
@@ -98,6 +96,35 @@ void Tachometer::true_edge(double t_s, std::uint8_t code) {
         push(t_s + f.pulse_width_s, c, 1);
         push(t_s + 2.0 * f.pulse_width_s, c, 0);
       }
+  }
+}
+
+// Output levels at t_s from the true levels and the faults active then; an edge where one
+// changes (channel first_channel first).
+void Tachometer::apply_levels(double t_s, int first_channel) {
+  using K = SensorFault::Kind;
+  const double s = position(t_s);
+  int want[2] = {level_true_[0] != 0 && !masked_[0] ? 1 : 0, level_true_[1] != 0 && !masked_[1] ? 1 : 0};
+  for (const SensorFault& f : faults_) {
+    if (!f.active(t_s, s)) continue;
+    if (f.kind == K::kDeadChannel) want[f.channel] = level_out_[f.channel];
+    else if (f.kind == K::kDead) want[0] = want[1] = 0;
+    else if (f.kind == K::kStuck) { want[0] = level_out_[0]; want[1] = level_out_[1]; }
+  }
+  for (int ch : {first_channel, 1 - first_channel}) {
+    if (want[ch] != level_out_[ch]) {
+      level_out_[ch] = want[ch];
+      push(t_s, ch, want[ch]);
+    }
+  }
+}
+
+// The start and end instants of time-windowed line faults up to t_s (before it unless inclusive).
+void Tachometer::switches_until(double t_s, bool inclusive) {
+  while (next_switch_ < level_switch_s_.size() &&
+         (inclusive ? level_switch_s_[next_switch_] <= t_s : level_switch_s_[next_switch_] < t_s)) {
+    apply_levels(level_switch_s_[next_switch_], 0);
+    ++next_switch_;
   }
 }
 
@@ -126,6 +153,7 @@ void Tachometer::scan_monotone_faulted(double t_a, double t_b) {
     const std::int64_t j = quarter_ + 1;
     const double te = solve(lo, t_b, b(j), true);
     lo = te;
+    switches_until(te, false);
     true_edge(te, edge_code(j, true));
     quarter_ = j;
   }
@@ -133,9 +161,11 @@ void Tachometer::scan_monotone_faulted(double t_a, double t_b) {
     const std::int64_t j = quarter_;
     const double te = solve(lo, t_b, b(j), false);
     lo = te;
+    switches_until(te, false);
     true_edge(te, edge_code(j, false));
     quarter_ = j - 1;
   }
+  switches_until(t_b, true);
 }
 
 std::uint8_t Tachometer::edge_code(std::int64_t j, bool upward) {

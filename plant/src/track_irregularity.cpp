@@ -100,6 +100,35 @@ double IrregularitySignal::value_m(double s) const {
   return 0.0;
 }
 
+std::vector<double> IrregularitySignal::tabulate(double s0, double ds, std::size_t n, int derivative) const {
+  std::vector<double> z(n, 0.0);
+  if (kind_ != IrregularityChannelParams::Kind::kPsd) {
+    if (derivative == 0)
+      for (std::size_t j = 0; j < n; ++j) z[j] = value_m(s0 + static_cast<double>(j) * ds);
+    return z;
+  }
+  constexpr std::size_t kResync = 256;
+  for (std::size_t k = 0; k < omega_.size(); ++k) {
+    const double w = omega_[k], ph = phase_[k];
+    // d/ds of a cos(w s + ph): -a w sin, then -a w^2 cos (the sine term enters via sn).
+    const double a = derivative == 0 ? amplitude_[k] : (derivative == 1 ? amplitude_[k] * w : -amplitude_[k] * w * w);
+    const double cr = std::cos(w * ds), sr = std::sin(w * ds);
+    double c = 0.0, sn = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j % kResync == 0) {
+        const double arg = w * (s0 + static_cast<double>(j) * ds) + ph;
+        c = std::cos(arg);
+        sn = std::sin(arg);
+      }
+      z[j] += derivative == 1 ? -a * sn : a * c;
+      const double c1 = c * cr - sn * sr;
+      sn = sn * cr + c * sr;
+      c = c1;
+    }
+  }
+  return z;
+}
+
 double IrregularitySignal::design_variance_m2() const {
   if (kind_ == IrregularityChannelParams::Kind::kPsd) {
     double v = 0.0;

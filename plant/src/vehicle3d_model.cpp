@@ -95,12 +95,7 @@ void spring(Body& a, const double pa[3], Body& b, const double pb[3], const doub
 
 }  // namespace
 
-TrackGeometryParams track_geometry_params(const TrackParams& track) {
-  TrackGeometryParams g;
-  g.horizontal.push_back(AlignmentElement::straight(track.length_m));
-  for (const GradientZone& z : track.gradient) g.vertical.push_back({z.from_m, z.permille, 0.0});
-  return g;
-}
+// track_geometry_params() moved to track.cpp (track helper).
 
 // ---------------------------------------------------------------------------------------
 // Wheel-rail contact
@@ -362,19 +357,28 @@ void Vehicle3dModel::evaluate(const double* y, const DriverCommand& cmd, double*
       body[1 + j].qd[k] = y[kBogie0 + kStatesPerBogie * j + 6 + k];
     }
   double wz_dy[kWheelsets], wroll_dy[kWheelsets];
+  // --- Track irregularities (track helper; track.hpp RailIrregularity): imposed rail
+  // displacements at each wheelset's station. The contact sees the wheelset relative to the
+  // displaced rails: lateral y - (alignment - gauge/2) (a gauge deviation moves the right
+  // rail only; its change of the contact geometry itself is neglected), height + vertical
+  // level, roll + cant/s0; rates by d/dt = v d/ds. All zero without irregularities.
+  double y_rel[kWheelsets], vy_rel[kWheelsets];
   for (int i = 0; i < kWheelsets; ++i) {
+    const RailIrregularity ir = zones_.irregularity(s + bogie_X[i / 2] + (i % 2 == 0 ? a : -a));
+    y_rel[i] = y[index(i, kY)] - (ir.lateral_m - 0.5 * ir.gauge_m);
+    vy_rel[i] = y[index(i, kVy)] - v * (ir.dlateral - 0.5 * ir.dgauge);
     Body& w = body[3 + i];
     const Body& bg = body[1 + i / 2];
     double dz, roll;
-    contact_->constraint(y[index(i, kY)], dz, roll, wz_dy[i], wroll_dy[i]);
+    contact_->constraint(y_rel[i], dz, roll, wz_dy[i], wroll_dy[i]);
     w.q[0] = bg.q[0];
     w.qd[0] = bg.qd[0];
     w.q[1] = y[index(i, kY)];
     w.qd[1] = y[index(i, kVy)];
-    w.q[2] = dz;
-    w.qd[2] = wz_dy[i] * w.qd[1];
-    w.q[3] = roll;
-    w.qd[3] = wroll_dy[i] * w.qd[1];
+    w.q[2] = dz + ir.vertical_m;
+    w.qd[2] = wz_dy[i] * vy_rel[i] + v * ir.dvertical;
+    w.q[3] = roll + ir.cant_m / kRailContactDistance_m;
+    w.qd[3] = wroll_dy[i] * vy_rel[i] + v * ir.dcant / kRailContactDistance_m;
     w.q[5] = y[index(i, kYaw)];
     w.qd[5] = y[index(i, kVyaw)];
   }
@@ -469,7 +473,8 @@ void Vehicle3dModel::evaluate(const double* y, const DriverCommand& cmd, double*
     const double v_w = v + w.qd[0];
     const double ext_z = w.Q[2] + m_w * (sw.g[2] - sw.a[2]);
     const double ext_mx = w.Q[3];
-    WheelsetContactState cs_ = contact_->solve(w.q[1], w.q[5], w.qd[1], w.qd[5], v_w, y[index(i, kOmega)],
+    // y_rel, vy_rel: relative to the irregular rails (track helper, see above).
+    WheelsetContactState cs_ = contact_->solve(y_rel[i], w.q[5], vy_rel[i], w.qd[5], v_w, y[index(i, kOmega)],
                                                sw.kappa, zone, ext_z, ext_mx);
     if (held) {  // latched: static, no creep forces
       for (int side = 0; side < 2; ++side) cs_.creep_x_N[side] = cs_.creep_y_N[side] = 0.0;

@@ -61,3 +61,36 @@ contact:                          # Polach (Wear 258, 2005), dry parameters
   B_s_per_m: 0.6
   creep_stiffness_N: 1.5e7        # C*pi*a*b*G-type stiffness of the creep-force law at small creepage
   v_reg_mps: 0.1                  # speed below which creepage is regularised
+min_curve_radius_m: 150.0        # tightest curve accepted in track.horizontal (depot curves; estimate)
+full3d:                          # full 3D model (vehicle.model: full3d); plant/include/odosil/plant/vehicle3d_params.hpp
+  carbody_inertia_kgm2: [7.0e4, 1.5e6, 1.5e6]   # roll, pitch, yaw (estimate: 20 m x 3 m box)
+  wheelset_mass_kg: 2000.0                      # with axle-hung gear parts (estimate)
+  wheelset_inertia_kgm2: [1100.0, 1100.0]       # roll, yaw (estimate: wheels at 0.75 m)
+  bogie_inertia_kgm2: [1800.0, 2500.0, 3500.0]  # roll, pitch, yaw (estimate); bogie mass = (mass - carbody - 4 wheelsets)/2
+  carbody_cg_height_m: 1.80                     # above top of rail (estimate)
+  bogie_cg_height_m: 0.75                       # (estimate)
+  secondary_height_m: 1.05                      # air spring top plane (estimate)
+  traction_rod_height_m: 0.60                   # (estimate)
+  coupler_height_m: 1.05                        # UIC coupler height over rail (about 1.0-1.065 m)
+  coupler_half_length_m: 10.0                   # carbody centre to rear coupler (estimate)
+  primary_half_spacing_m: 1.0                   # axlebox lateral semi-spacing (estimate)
+  secondary_half_spacing_m: 1.0                 # air spring lateral semi-spacing (estimate)
+  yaw_damper_half_spacing_m: 1.35               # (estimate)
+  primary_k_N_per_m: [1.2e7, 6.0e6, 4.80e6]     # per axlebox x, y, z; z from 4.5 Hz under (m_c + 2 m_b)
+  primary_c_Ns_per_m: [0.0, 5.0e3, 2.0e4]
+  secondary_k_N_per_m: [1.6e5, 1.6e5, 2.72e5]   # per air spring; z from 0.8 Hz (m_c on 4 springs, primary in series)
+  secondary_c_Ns_per_m: [0.0, 0.0, 2.0e4]       # vertical: air spring orifice (estimate)
+  secondary_lateral_damper_Ns_per_m: 3.0e4      # per bogie (estimate)
+  bump_stop_clearance_m: 0.040                  # lateral, carbody-bogie (estimate)
+  bump_stop_k_N_per_m: 2.0e6                    # beyond the clearance (estimate)
+  anti_roll_bar_Nm_per_rad: 2.0e6               # per bogie (estimate)
+  yaw_damper_Ns_per_m: 2.5e5                    # per damper (estimate)
+  yaw_damper_blow_off_N: 1.5e4                  # force above which it saturates
+  traction_rod_k_N_per_m: 1.0e7                 # per bogie (estimate)
+  traction_rod_c_Ns_per_m: 1.0e5
+  young_modulus_Pa: 2.1e11
+  poisson_ratio: 0.28
+  shear_modulus_Pa: 8.2e10
+  kalker_c11: 4.12                              # Kalker, a/b = 1, nu = 0.25
+  kalker_c22: 3.67
+  rail_inclination: 0.05                        # plant.md: UIC60 inclined 1:20

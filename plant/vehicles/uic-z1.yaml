@@ -59,3 +59,36 @@ contact:
   B_s_per_m: 0.6
   creep_stiffness_N: 1.2e7
   v_reg_mps: 0.1
+min_curve_radius_m: 150.0        # tightest curve accepted in track.horizontal (estimate)
+full3d:                          # full 3D model; plant.md gives the wheelset only: the rest are estimates for a Z1 coach
+  carbody_inertia_kgm2: [5.0e4, 1.6e6, 1.6e6]   # roll, pitch, yaw (estimate: 26 m x 2.8 m box)
+  wheelset_mass_kg: 1300.0                      # plant.md
+  wheelset_inertia_kgm2: [700.0, 700.0]         # roll, yaw (estimate)
+  bogie_inertia_kgm2: [1500.0, 2000.0, 3000.0]  # (estimate); bogie mass = (42000 - 32000 - 4*1300)/2 = 2400 kg
+  carbody_cg_height_m: 1.70                     # (estimate)
+  bogie_cg_height_m: 0.65                       # (estimate)
+  secondary_height_m: 1.00                      # (estimate)
+  traction_rod_height_m: 0.55                   # (estimate)
+  coupler_height_m: 1.05                        # UIC coupler height over rail
+  coupler_half_length_m: 13.2                   # half of 26.4 m over buffers (estimate)
+  primary_half_spacing_m: 1.0                   # (estimate)
+  secondary_half_spacing_m: 1.0                 # (estimate)
+  yaw_damper_half_spacing_m: 1.30               # (estimate)
+  primary_k_N_per_m: [1.0e7, 5.0e6, 1.2e6]      # per axlebox (estimate, coach-type soft primary)
+  primary_c_Ns_per_m: [0.0, 5.0e3, 1.5e4]
+  secondary_k_N_per_m: [1.4e5, 1.4e5, 2.0e5]   # per air spring (estimate)
+  secondary_c_Ns_per_m: [0.0, 0.0, 1.5e4]
+  secondary_lateral_damper_Ns_per_m: 2.0e4
+  bump_stop_clearance_m: 0.040
+  bump_stop_k_N_per_m: 2.0e6
+  anti_roll_bar_Nm_per_rad: 1.5e6
+  yaw_damper_Ns_per_m: 2.0e5
+  yaw_damper_blow_off_N: 1.2e4
+  traction_rod_k_N_per_m: 1.0e7
+  traction_rod_c_Ns_per_m: 1.0e5
+  young_modulus_Pa: 2.1e11
+  poisson_ratio: 0.28
+  shear_modulus_Pa: 8.2e10
+  kalker_c11: 4.12
+  kalker_c22: 3.67
+  rail_inclination: 0.05                        # plant.md: rail laying angle 1/20

@@ -11,6 +11,7 @@ add_executable(odosil_plant_tests
   plant_brakes_test.cpp
   plant3d_track_geometry_test.cpp
   plant3d_irregularity_test.cpp
+  plant3d_track_input_test.cpp
   plant3d_profiles_test.cpp
   plant3d_contact_geometry_test.cpp
   plant3d_vehicle_test.cpp
@@ -18,6 +19,9 @@ add_executable(odosil_plant_tests
   plant_radar_test.cpp
   plant_balise_test.cpp
   plant_tacho_faults_test.cpp
+  plant_gnss_test.cpp
+  plant_sensor_faults_test.cpp
+  plant_tacho_lines_test.cpp
   plant_test_support.cpp)
 set_target_properties(odosil_plant_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(odosil_plant_tests PRIVATE -Wall -Wextra -Werror -ffp-contract=off)

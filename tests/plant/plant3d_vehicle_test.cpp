@@ -1,11 +1,13 @@
 // Full 3D vehicle model (vehicle3d_model.hpp): physics laws against independent references.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "odosil/plant/input.hpp"
 #include "odosil/plant/integrator.hpp"
+#include "odosil/plant/prng.hpp"
 #include "odosil/plant/vehicle3d_model.hpp"
 #include "plant_test_support.hpp"
 
@@ -40,20 +42,23 @@ TrackGeometryParams straight_track() {
 
 class ModelSystem final : public OdeSystem {
  public:
-  explicit ModelSystem(const Vehicle3dModel& m) : m_(m) {}
-  void rhs(double t, const double* y, double* ydot) override { m_.derivatives(t, y, DriverCommand(), ydot); }
+  explicit ModelSystem(const Vehicle3dModel& m, const DriverCommand& cmd = DriverCommand()) : m_(m), cmd_(cmd) {}
+  void rhs(double t, const double* y, double* ydot) override { m_.derivatives(t, y, cmd_, ydot); }
   int num_roots() const override { return 0; }
   void roots(double, const double*, double*) override {}
 
  private:
   const Vehicle3dModel& m_;
+  DriverCommand cmd_;
 };
 
 /// Integrates from y0 to t_end, calling sample(t, y) every dt on the dense output.
 template <class F>
-std::vector<double> integrate(const Vehicle3dModel& m, std::vector<double> y0, double t_end, double dt, F sample) {
-  ModelSystem sys(m);
-  Integrator integ(sys, m.state_size(), 1e-8, m.abs_tolerances(), 0.05);
+std::vector<double> integrate(const Vehicle3dModel& m, std::vector<double> y0, double t_end, double dt, F sample,
+                              const DriverCommand& cmd = DriverCommand()) {
+  ModelSystem sys(m, cmd);
+  // structured = true: the linear solver and Jacobian reuse the plant uses for full3d.
+  Integrator integ(sys, m.state_size(), 1e-8, m.abs_tolerances(), 0.05, true);
   integ.reset(0.0, y0.data(), {});
   integ.set_stop_time(t_end);
   std::vector<double> buf(y0.size());
@@ -105,11 +110,16 @@ TEST(Plant3dVehicle, StaticEquilibriumWheelLoadsSumToTheWeight) {
   EXPECT_NEAR(ye[Vehicle3dModel::kCarbody + 1], 0.0, 1e-4);  // back to the preloads' equilibrium
 }
 
-double bounce_frequency_Hz(const Vehicle3dSwitches& sw, double t_end) {
+// Free vertical vibration from a 5 mm lift of the carbody (and, with `with_bogies`, of both
+// bogie frames by the same amount, so that only the primary springs are deflected); the
+// frequency from the up-crossings of the carbody's height.
+double bounce_frequency_Hz(const Vehicle3dSwitches& sw, double t_end, bool with_bogies = false) {
   Fixture f(straight_track(), sw);
   std::vector<double> y(static_cast<std::size_t>(f.model->state_size()));
   f.model->initial_state(0.0, DriverCommand(), y.data());
   y[Vehicle3dModel::kCarbody + 1] = 0.005;
+  if (with_bogies)
+    for (int j = 0; j < 2; ++j) y[Vehicle3dModel::kBogie0 + Vehicle3dModel::kStatesPerBogie * j + 2] = 0.005;
   std::vector<double> t, z;
   integrate(*f.model, y, t_end, 0.002, [&](double ts, const double* ys) {
     t.push_back(ts);
@@ -126,13 +136,17 @@ TEST(Plant3dVehicle, SecondaryNaturalFrequencyOfHsBoboWithinTenPercentOf0p8Hz) {
   EXPECT_NEAR(f, 0.8, 0.08) << "carbody bounce " << f << " Hz";
 }
 
-// NOT MET (disabled): measured 7.04 Hz with the secondary made rigid (factor 1e3); the
-// zero-crossing count probably mixes the stiff carbody-bogie mode in. See plant/README-3d.md.
-TEST(Plant3dVehicle, DISABLED_PrimaryNaturalFrequencyOfHsBoboWithinTenPercentOf4p5Hz) {
+// The primary's natural frequency (plant.md: about 4.5 Hz): carbody and bogie frames bounce
+// together on the eight primary springs (secondary made rigid, factor 1e3, dampers off).
+// The initial lift moves the carbody and both bogies by the same 5 mm: only the primary is
+// deflected, so the stiff carbody-on-secondary mode (about 70 Hz with the factor) is not
+// excited. (Lifting the carbody alone excites that mode too: its slope dominates near the
+// zero crossings and the count read 7.04 Hz.) Reference: sqrt(8 k_pz / (m_c + 2 m_b)) / 2 pi.
+TEST(Plant3dVehicle, PrimaryNaturalFrequencyOfHsBoboWithinTenPercentOf4p5Hz) {
   Vehicle3dSwitches sw;  // secondary rigid: the sprung mass bounces on the primary
   sw.dampers = false;
   sw.secondary_stiffness_factor = 1e3;
-  const double f = bounce_frequency_Hz(sw, 3.0);
+  const double f = bounce_frequency_Hz(sw, 3.0, true);
   RecordProperty("primary_Hz", std::to_string(f));
   EXPECT_NEAR(f, 4.5, 0.45) << "bounce on the primary " << f << " Hz";
 }
@@ -149,6 +163,123 @@ TEST(Plant3dVehicle, PureRollingOnStraightTrackOmegaREqualsV) {
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(out.wheel_speed_mps[static_cast<std::size_t>(i)] / out.v_mps, 1.0, 1e-4) << "wheelset " << i;
   EXPECT_NEAR(out.v_mps, v0, 1e-6);
+}
+
+// Coasting on a 10 permille up-gradient with Davis resistance: the deceleration is
+// (a + b v + c v^2 + m g sin(theta)) / m_eq, m_eq = m + sum J_w / r^2 (the rotating wheelsets
+// and, on powered axles, the motor through the gear: J_m i^2), to 1 % (issue #3). Measured on
+// v(t) over 1 s around t = 15 s (the start transient of the suspension on the gradient has
+// decayed), against the formula at the window's mean speed.
+TEST(Plant3dVehicle, CoastingDecelerationIsResistancePlusGradeOverEquivalentMass) {
+  TrackGeometryParams g;
+  g.horizontal.push_back(AlignmentElement::straight(1e5));
+  g.vertical.push_back({0.0, 10.0, 0.0});
+  Fixture f(g, Vehicle3dSwitches(), true);
+  const VehicleParams& veh = f.in.vehicle;
+  double m_eq = veh.mass_kg;
+  for (const auto& w : veh.wheelsets) {
+    const double r = 0.5 * w.wheel_diameter_m;
+    const double j = w.inertia_kgm2 + (w.powered ? veh.traction.motor_inertia_kgm2 * veh.traction.gear_ratio *
+                                                       veh.traction.gear_ratio : 0.0);
+    m_eq += j / (r * r);
+  }
+  const double theta = std::atan(0.010);
+  std::vector<double> y(static_cast<std::size_t>(f.model->state_size()));
+  f.model->initial_state(40.0, DriverCommand(), y.data());
+  std::vector<double> ts, vs;
+  integrate(*f.model, y, 16.0, 0.5, [&](double t, const double* yy) {
+    ts.push_back(t);
+    vs.push_back(yy[2]);
+  });
+  const std::size_t i0 = 29, i1 = 31;  // t = 14.5 s, 15.5 s
+  ASSERT_NEAR(ts[i0], 14.5, 1e-9);
+  ASSERT_NEAR(ts[i1], 15.5, 1e-9);
+  const double decel = -(vs[i1] - vs[i0]) / (ts[i1] - ts[i0]);
+  const double v = 0.5 * (vs[i0] + vs[i1]);
+  const DavisParams& d = veh.davis;
+  const double expected = (d.a_N + d.b_N_per_mps * v + d.c_N_per_mps2 * v * v + veh.mass_kg * kG * std::sin(theta)) / m_eq;
+  EXPECT_NEAR(decel / expected, 1.0, 0.01) << "deceleration " << decel << " m/s^2, closed form " << expected;
+}
+
+// Braking in full adhesion (mu 0.30 of the nominal input) with a constant torque: pads with
+// a speed-independent mu at a held cylinder pressure, no resistance, level: each wheelset
+// carries T = mu_pad * k_clamp * p * r_f, and the deceleration is sum(T / r) / m_eq (closed
+// form, m_eq as above), to 1 % (issue #3).
+TEST(Plant3dVehicle, BrakingWithConstantTorqueInFullAdhesionDeceleratesAtTheClosedFormRate) {
+  Fixture f(straight_track(), Vehicle3dSwitches());
+  const VehicleParams& veh = f.in.vehicle;
+  ASSERT_EQ(veh.brake.pad_mu_speed_a_s_per_m, 0.0);
+  ASSERT_EQ(veh.brake.pad_mu_speed_b_s_per_m, 0.0);
+  DriverCommand cmd;
+  cmd.brake_demand = 0.5;
+  const double p = 0.5 * veh.brake.service_pressure_Pa;
+  const double T = veh.brake.pad_mu * veh.brake.clamp_force_per_pressure_N_per_Pa * p * veh.brake.friction_radius_m;
+  double m_eq = veh.mass_kg, force = 0.0;
+  for (const auto& w : veh.wheelsets) {
+    const double r = 0.5 * w.wheel_diameter_m;
+    const double j = w.inertia_kgm2 + (w.powered ? veh.traction.motor_inertia_kgm2 * veh.traction.gear_ratio *
+                                                       veh.traction.gear_ratio : 0.0);
+    m_eq += j / (r * r);
+    if (w.braked) force += T / r;
+  }
+  std::vector<double> y(static_cast<std::size_t>(f.model->state_size()));
+  f.model->initial_state(40.0, cmd, y.data());  // cylinders already at p (initial_state)
+  std::vector<double> ts, vs;
+  integrate(*f.model, y, 6.0, 0.5, [&](double t, const double* yy) {
+    ts.push_back(t);
+    vs.push_back(yy[2]);
+  }, cmd);
+  const std::size_t i0 = 5, i1 = 11;  // t = 2.5 s, 5.5 s
+  ASSERT_NEAR(ts[i1] - ts[i0], 3.0, 1e-9);
+  const double decel = -(vs[i1] - vs[i0]) / (ts[i1] - ts[i0]);
+  const double expected = force / m_eq;
+  EXPECT_NEAR(decel / expected, 1.0, 0.01) << "deceleration " << decel << " m/s^2, closed form " << expected;
+  EXPECT_GT(expected, 0.3);  // a real brake application, well inside mu 0.30 g
+}
+
+// Standstill for 60 s on a level track after a stop (issue #3), through the whole plant (the
+// latch is the simulation's): position drift under 1 mm from the first truth sample at rest
+// to the end, and no chatter: every wheel speed stays exactly 0 once the vehicle is at rest.
+TEST(Plant3dVehicle, SixtySecondStandstillAfterAStopDriftsUnderOneMillimetreWithoutChatter) {
+  nlohmann::json j = test::nominal_input();
+  j["vehicle"]["model"] = "full3d";
+  j["driver"]["initial_speed_mps"] = 8.0;
+  j["driver"]["phases"] = nlohmann::json::array(
+      {{{"mode", "brake"}, {"demand", 0.8}, {"until", {{"standstill", true}}}},
+       {{"mode", "hold"}, {"until", {{"duration_s", 60.0}}}}});
+  j["max_duration_s"] = 120.0;
+  const test::PlantRun r = test::run(j, "full3d_standstill");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  // At rest: the first truth sample under the plant's standstill speed (1 mm/s).
+  std::size_t k0 = r.truth.size();
+  for (std::size_t k = 0; k < r.truth.size(); ++k)
+    if (std::fabs(r.truth[k].v_mps) < 1e-3) { k0 = k; break; }
+  ASSERT_LT(k0, r.truth.size()) << "never at rest";
+  const double t_rest = 1e-9 * static_cast<double>(r.truth[k0].t_ns);
+  const double t_end = 1e-9 * static_cast<double>(r.truth.back().t_ns);
+  EXPECT_GT(t_end - t_rest, 59.0);
+  const double drift = std::fabs(r.truth.back().s_m - r.truth[k0].s_m);
+  EXPECT_LT(drift, 1e-3) << "drift " << drift << " m over " << t_end - t_rest << " s";
+  // No chatter: after the stop, wheel speeds stay under the standstill speed and change sign
+  // at most once per wheelset (the settling; a chattering solution flips every few samples).
+  double w_max = 0.0;
+  int worst_flips = 0;
+  for (std::size_t i = 0; i < r.truth[k0].wheel_speed_mps.size(); ++i) {
+    double last = 0.0;
+    int flips = 0;
+    for (std::size_t k = k0; k < r.truth.size(); ++k) {
+      const double w = r.truth[k].wheel_speed_mps[i];
+      w_max = std::max(w_max, std::fabs(w));
+      if (w != 0.0) {
+        if (last != 0.0 && (w > 0.0) != (last > 0.0)) ++flips;
+        last = w;
+      }
+    }
+    worst_flips = std::max(worst_flips, flips);
+  }
+  // Measured: drift 1.9e-12 m, w_max 1.2e-6 m/s, one sign change per wheelset (the settling).
+  EXPECT_LT(w_max, 1e-3) << "largest wheel speed after the stop";
+  EXPECT_LE(worst_flips, 1) << "wheel speed sign changes of one wheelset after the stop; w_max " << w_max;
 }
 
 double curve_lateral_specific_force(const Vehicle3dSwitches& sw, double* roll_rel) {
@@ -183,8 +314,15 @@ TEST(Plant3dVehicle, SteadyCurveRigidVehicleLateralSpecificForceIsVsquaredOverRM
 
 // A free wheelset (no suspension) on straight track with a small lateral offset: its
 // kinematic oscillation has Klingel's wavelength L = 2 pi sqrt(r0 e / lambda_eq).
-// NOT MET (disabled): measured 9.73 m against Klingel's 6.17 m (1:40, lambda_eq(1 mm));
-// the free wheelset's contact forces are to be checked term by term. See plant/README-3d.md.
+// NOT MET (disabled): measured 9.73 m against Klingel's 6.17 m (1:40, lambda_eq(1 mm)).
+// Diagnosis (model helper): the oscillation is not of constant amplitude, it decays fast
+// (1 mm start: peaks 0.32, 0.19, 0.13 mm in cycles 1-3), so lambda_eq at the initial 1 mm
+// is the wrong reference. Cycle by cycle against Klingel at that cycle's peak amplitude:
+// cycles 2 and 3 give 11.10 / 11.06 m and 11.17 / 11.13 m (+0.4 %, +0.3 %), but cycle 1
+// 6.84 / 4.70 m, and from a 5 mm start (peaks 2.35, 0.82, 0.28 mm) 7.67 / 8.21, 5.36 / 5.74,
+// 7.82 / 5.41 m: agreement only where the amplitude changes little within a cycle. To do:
+// find why a free wheelset is this strongly damped at 3 m/s (Klingel's is neutral), then
+// test at a steady amplitude. See plant/README-3d.md.
 TEST(Plant3dVehicle, DISABLED_FreeWheelsetKinematicHuntingWavelengthIsKlingels) {
   Vehicle3dParams p;
   p.rail_inclination = 1.0 / 40.0;  // the 1:20 tables' conicity is 0.009 (README-3d.md)
@@ -229,6 +367,109 @@ TEST(Plant3dVehicle, DISABLED_FreeWheelsetKinematicHuntingWavelengthIsKlingels) 
   RecordProperty("wavelength_m", std::to_string(L));
   RecordProperty("klingel_m", std::to_string(L_klingel));
   EXPECT_NEAR(L / L_klingel, 1.0, 0.05) << "L " << L << " m, Klingel " << L_klingel << " m, amplitude " << amp;
+}
+
+
+// The structured integrator mode (integrator.hpp: rows q' = qd and pure lags eliminated, the
+// Schur complement factorised, the Jacobian kept over reset()) solves the same equations:
+// two masses on springs (m1 = m2 = 1 kg, k between the wall and mass 1 and between the
+// masses, so the modes are omega^2 = k (3 -+ sqrt 5) / 2) and a first-order lag, integrated
+// with a reset every 10 ms as the simulation does, against the closed-form modal solution;
+// plus a stiff full 3 x 3 block z' = P D P^-1 z (D = -1, -50, -2000 1/s), whose Schur
+// complement needs row interchanges, against z(t) = P exp(D t) P^-1 z0.
+constexpr double kP[3][3] = {{1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+constexpr double kPinv[3][3] = {{0.5, -0.5, 0.5}, {0.5, 0.5, -0.5}, {-0.5, 0.5, 0.5}};
+constexpr double kD[3] = {-1.0, -50.0, -2000.0};
+double stiff_J(int i, int j) {
+  double acc = 0.0;
+  for (int k = 0; k < 3; ++k) acc += kP[i][k] * kD[k] * kPinv[k][j];
+  return acc;
+}
+class TwoMassAndLag final : public OdeSystem {
+ public:
+  void rhs(double, const double* y, double* ydot) override {
+    // y: x1, x2, lag, v1, v2, z0, z1, z2
+    ydot[0] = y[3];
+    ydot[1] = y[4];
+    ydot[2] = (1.0 - y[2]) / kTau;
+    ydot[3] = -kK * y[0] - kK * (y[0] - y[1]);
+    ydot[4] = -kK * (y[1] - y[0]);
+    for (int i = 0; i < 3; ++i) {
+      ydot[5 + i] = 0.0;
+      for (int j = 0; j < 3; ++j) ydot[5 + i] += stiff_J(i, j) * y[5 + j];
+    }
+  }
+  int num_roots() const override { return 0; }
+  void roots(double, const double*, double*) override {}
+  static constexpr double kK = 400.0, kTau = 0.05;
+};
+
+TEST(Plant3dIntegrator, StructuredSolverWithResetsMatchesTheClosedFormModesOfTwoMassesAndALag) {
+  const double k = TwoMassAndLag::kK;
+  const double w1 = std::sqrt(k * (3.0 - std::sqrt(5.0)) / 2.0), w2 = std::sqrt(k * (3.0 + std::sqrt(5.0)) / 2.0);
+  // Mode shapes (x2 / x1): 2 - omega^2 / k.
+  const double r1 = 2.0 - w1 * w1 / k, r2 = 2.0 - w2 * w2 / k;
+  // x(0) = (0.01, 0), v(0) = 0: x1 = a cos(w1 t) + b cos(w2 t), a + b = 0.01, a r1 + b r2 = 0.
+  const double a = 0.01 * r2 / (r2 - r1), b = 0.01 - a;
+  TwoMassAndLag sys;
+  const std::vector<double> tol(8, 1e-10);
+  const double z0[3] = {0.01, -0.02, 0.005};
+  for (bool structured : {false, true}) {
+    Integrator integ(sys, 8, 1e-9, tol, 0.5, structured);
+    double y[8] = {0.01, 0.0, 0.0, 0.0, 0.0, z0[0], z0[1], z0[2]};
+    double t = 0.0;
+    double worst_x = 0.0, worst_lag = 0.0, worst_z = 0.0;
+    for (int seg = 0; seg < 200; ++seg) {  // 2 s in 10 ms segments, reset at each
+      integ.reset(t, y, {});
+      integ.set_stop_time(t + 0.01);
+      while (integ.step() != Integrator::Result::kStop) {}
+      t = integ.t();
+      for (int i = 0; i < 8; ++i) y[i] = integ.y()[i];
+      for (int i = 0; i < 3; ++i) {
+        double z = 0.0;
+        for (int k = 0; k < 3; ++k)
+          for (int j = 0; j < 3; ++j) z += kP[i][k] * std::exp(kD[k] * t) * kPinv[k][j] * z0[j];
+        worst_z = std::max(worst_z, std::fabs(y[5 + i] - z));
+      }
+      const double x1 = a * std::cos(w1 * t) + b * std::cos(w2 * t);
+      const double x2 = a * r1 * std::cos(w1 * t) + b * r2 * std::cos(w2 * t);
+      worst_x = std::max({worst_x, std::fabs(y[0] - x1), std::fabs(y[1] - x2)});
+      worst_lag = std::max(worst_lag, std::fabs(y[2] - (1.0 - std::exp(-t / TwoMassAndLag::kTau))));
+    }
+    EXPECT_LT(worst_x, 1e-7) << "structured " << structured;  // 1e-5 of the 10 mm amplitude
+    EXPECT_LT(worst_lag, 1e-7) << "structured " << structured;
+    EXPECT_LT(worst_z, 1e-7) << "structured " << structured;
+  }
+}
+
+// The structured solver is an exact direct solve: on a matrix with the plant's structure
+// (rows q_i' = v_i giving [1, -gamma] rows, pure lags, a full block that needs row
+// interchanges), x from structured_solve satisfies A x = b to rounding.
+TEST(Plant3dIntegrator, StructuredDirectSolveSatisfiesTheLinearSystemToRounding) {
+  const int n = 12;
+  std::vector<double> A(static_cast<std::size_t>(n * n), 0.0), b(static_cast<std::size_t>(n));
+  auto at = [&A, n](int i, int j) -> double& { return A[static_cast<std::size_t>(j * n + i)]; };
+  Prng rng(7);
+  const double gamma = 0.01;
+  // 0..3: positions (q' = v, v = 4..7); 8, 9: lags; 4..7, 10, 11: a full block (rows of
+  // accelerations depend on everything), small diagonal and large off-diagonal entries.
+  for (int i = 0; i < 4; ++i) { at(i, i) = 1.0; at(i, 4 + i) = -gamma; }
+  for (int i = 8; i < 10; ++i) at(i, i) = 1.0 + gamma * 20.0;
+  at(10, 8) = 0.3;  // a lag feeding the block
+  const int block[6] = {4, 5, 6, 7, 10, 11};
+  for (int r : block)
+    for (int c = 0; c < n; ++c) at(r, c) = (r == c ? 1e-3 : 1.0) * (rng.uniform_open01() * 200.0 - 100.0);
+  for (int i = 0; i < n; ++i) b[static_cast<std::size_t>(i)] = rng.uniform_open01() - 0.5;
+  const std::vector<double> x = structured_solve(n, A, b);
+  ASSERT_EQ(x.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    double r = -b[static_cast<std::size_t>(i)], scale = std::fabs(b[static_cast<std::size_t>(i)]);
+    for (int j = 0; j < n; ++j) {
+      r += at(i, j) * x[static_cast<std::size_t>(j)];
+      scale += std::fabs(at(i, j) * x[static_cast<std::size_t>(j)]);
+    }
+    EXPECT_LT(std::fabs(r), 1e-13 * scale) << "row " << i;
+  }
 }
 
 }  // namespace

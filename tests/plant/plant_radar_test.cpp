@@ -72,10 +72,16 @@ TEST(Radar, NoiseGrowsWithSpeedAsConfigured) {
   EXPECT_NEAR(sd, frac * v, 4.0 * frac * v / std::sqrt(2.0 * n));  // chi distribution bound
 }
 
-TEST(Radar, QualityAndDropoutsFollowTheSurfaceMap) {
+TEST(Radar, QualityDropoutsAndBiasFollowTheSurfaceMapWithTheConfiguredFigures) {
   const double v = 20.0;  // 0..40 m ballast, 40..80 m standing water
+  // Figures of the scenario (sensors.radar.surfaces), not the bench's defaults.
+  const int q_water = 4;
+  const double p = 0.35, bias = -0.03;
   nlohmann::json in = radar_run(v, 0.0, false, 0.0, 0.0);
   in["driver"]["phases"] = {{{"mode", "coast"}, {"until", {{"duration_s", 4.0}}}}};
+  in["sensors"]["radar"]["surfaces"] = {
+      {"ballast", {{"quality", 14}, {"dropout_probability", 0.0}, {"bias_fraction", 0.0}}},
+      {"water", {{"quality", q_water}, {"dropout_probability", p}, {"bias_fraction", bias}}}};
   in["track"]["radar_surface"] = {{{"from_m", 0.0}, {"surface", "ballast"}}, {{"from_m", 40.0}, {"surface", "water"}}};
   const PlantRun r = run(in, "radar_surface");
   ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
@@ -84,16 +90,40 @@ TEST(Radar, QualityAndDropoutsFollowTheSurfaceMap) {
     const double s_m = v * (static_cast<double>(x.t_ns) * 1e-9 - 0.005);  // at the sample instant
     if (s_m < 39.9) {
       EXPECT_TRUE(x.valid) << "ballast never drops out";
-      EXPECT_EQ(x.quality, 15);
+      EXPECT_EQ(x.quality, 14);
+      EXPECT_NEAR(x.speed_kmh, v * 3.6, 0.0051);
     } else if (s_m > 40.1) {
       ++wet;
-      if (x.valid) { ++wet_valid; EXPECT_EQ(x.quality, radar_surface_properties(RadarSurface::kWater).quality); }
-      else EXPECT_EQ(x.quality, 0);
+      if (x.valid) {
+        ++wet_valid;
+        EXPECT_EQ(x.quality, q_water);
+        EXPECT_NEAR(x.speed_kmh, v * 3.6 * (1.0 + bias), 0.0051);  // reading times (1 + bias_fraction)
+      } else {
+        EXPECT_EQ(x.quality, 0);
+      }
     }
   }
-  const double p = radar_surface_properties(RadarSurface::kWater).dropout_probability;
   ASSERT_GT(wet, 40);
-  EXPECT_NEAR(1.0 - static_cast<double>(wet_valid) / wet, p, 4.0 * std::sqrt(p * (1 - p) / wet));
+  EXPECT_NEAR(1.0 - static_cast<double>(wet_valid) / wet, p, 4.0 * std::sqrt(p * (1 - p) / wet));  // binomial, 4 SE
+}
+
+TEST(Radar, SurfaceFiguresOutOfRangeAreRejectedWithTheirKeyPath) {
+  nlohmann::json in = radar_run(20.0, 0.0, false, 0.0, 0.0);
+  in["sensors"]["radar"]["surfaces"] = {{"snow", {{"quality", 16}, {"dropout_probability", 0.2}, {"bias_fraction", -0.01}}}};
+  try {
+    (void)run(in, "radar_bad_surface");
+    FAIL() << "accepted a quality of 16";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.radar.surfaces.snow.quality: expected an integer in [0, 15]"),
+              std::string::npos) << e.what();
+  }
+  in["sensors"]["radar"]["surfaces"] = {{"gravel", {{"quality", 9}, {"dropout_probability", 0.0}, {"bias_fraction", 0.0}}}};
+  try {
+    (void)run(in, "radar_bad_surface2");
+    FAIL() << "accepted an unknown surface";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.radar.surfaces.gravel"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Radar, NoValidOutputBelowTheMinimumSpeed) {

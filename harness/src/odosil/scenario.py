@@ -26,6 +26,7 @@ import yaml
 from . import paths
 from .can_faults import FAULTS as CAN_FAULTS, check_faults, plant_faults
 from . import sensor_faults as sf
+from . import track3d
 from .errors import InputError, InputErrors, describe
 from .schema import ABSENT, REQUIRED, Field, Validator, fpath, walk, type_text, \
     constraint_text, default_text
@@ -127,6 +128,8 @@ VEHICLE = Field("map", "a vehicle preset", REQUIRED, fields={
                             minimum=0, exclusive_minimum=True),
     "bogie_distance_m": _f("distance between bogie centres (3D model)", ABSENT,
                            minimum=0, exclusive_minimum=True),
+    "min_curve_radius_m": track3d.MIN_CURVE_RADIUS,
+    "full3d": track3d.FULL3D,
     "wheelsets": Field("list", "wheelsets, leading first", REQUIRED, item=WHEELSET, min_items=1),
     "davis": Field("map", "running resistance of the vehicle", REQUIRED, fields=DAVIS),
     "traction": Field("map", "traction drives (one per powered axle) and anti-slip", REQUIRED,
@@ -199,6 +202,10 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
         "preset": Field("str", "preset name: plant/vehicles/<preset>.yaml", ABSENT),
         "file": Field("str", "a vehicle file instead of a preset (relative to the scenario)",
                       ABSENT),
+        "model": Field("str", "vehicle model of the plant: `longitudinal` (fast, along the "
+                       "track only) or `full3d` (carbody, bogies, wheelsets on the 3D track; "
+                       "needs the vehicle file's `full3d` block)", "longitudinal",
+                       choices=track3d.VEHICLE_MODELS),
         "overrides": Field("map", "any preset key with its new value (mappings merge, "
                            "lists replace; `wheelsets: {2: {...}}` changes one wheelset)",
                            ABSENT, fields=VEHICLE.fields, partial=True),
@@ -222,6 +229,9 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
         "balises": sf.BALISES,
         "radar_surface": sf.RADAR_SURFACE,
         "gnss_available": sf.GNSS_AVAILABLE,
+        "horizontal": track3d.HORIZONTAL,
+        "vertical": track3d.VERTICAL,
+        "irregularities": track3d.IRREGULARITIES,
     }, default=REQUIRED),
     "driver": _map("the driver's commands", {
         "initial_speed_kmh": _f("speed at the start", 0.0, minimum=0),
@@ -553,6 +563,7 @@ def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None,
     vehicle, vehicle_file = _resolve_vehicle(v, data, raw_vehicle.get("overrides"), path.parent)
     if not v.problems:
         _check_semantics(v, data, vehicle)
+        track3d.check(v, data, vehicle, path.parent)
     if v.problems:
         _blame_includes(v.problems, origin)
         raise InputErrors(v.problems)
@@ -764,6 +775,7 @@ def plant_input(sc: Scenario) -> dict:
             "traction": copy.deepcopy(veh["traction"]),
             "brake": copy.deepcopy(veh["brake"]),
             "contact": dict(veh["contact"]),
+            **track3d.plant_vehicle(d, veh),  # model, full3d: only when given
         },
         "train": {
             "trailing_mass_kg": d["train"]["trailing_mass_kg"],
@@ -772,9 +784,12 @@ def plant_input(sc: Scenario) -> dict:
         },
         "track": {
             "length_m": d["track"]["length_m"],
-            "gradient": [dict(z) for z in d["track"]["gradient"]],
+            # track.vertical replaces the gradient zones (one vertical profile)
+            **({} if d["track"].get("vertical") else
+               {"gradient": [dict(z) for z in d["track"]["gradient"]]}),
             "adhesion": [dict(z) for z in d["track"]["adhesion"]],
             **sf.plant_track_maps(d["track"]),  # only when given: other inputs stay as they were
+            **track3d.plant_track(d["track"], d["seed"], sc.file.parent),
         },
         "driver": {
             "initial_speed_mps": d["driver"]["initial_speed_kmh"] / KMH_PER_MPS,
@@ -832,6 +847,8 @@ def _version() -> str:
 
 # ---- the generated reference --------------------------------------------------------
 _UNIT_SUFFIXES = [
+    ("_Ns_per_m", "N·s/m"), ("_N_per_m", "N/m"), ("_Nm_per_rad", "N·m/rad"),
+    ("_m_rad", "m·rad"), ("_mm", "mm"),
     ("_N_per_mps2", "N/(m/s)²"), ("_N_per_mps", "N/(m/s)"), ("_s_per_m", "s/m"),
     ("_N_per_Pa", "N/Pa"), ("_per_s", "1/s"), ("_Pa", "Pa"),
     ("_kmh", "km/h"), ("_mps2", "m/s²"), ("_mps", "m/s"), ("_rps", "rad/s"),
@@ -888,6 +905,19 @@ def reference_markdown() -> str:
         "  kinds that take them (`channel`, `rate_hz` required with `dead_channel`, `noise_burst`).",
         "- `track.balises`: `position_m` strictly increasing; `track.radar_surface` and",
         "  `track.gnss_available` are zone maps like `track.gradient`.",
+        "- `track.horizontal`: circular curves need `radius_m`; no radius on a straight;",
+        "  |radius| >= the vehicle's `min_curve_radius_m`; cant changes only in clothoids and",
+        "  is 0 without curvature; no curve-direction change inside a clothoid; the lengths",
+        "  cover `track.length_m`. Curves change nothing in the longitudinal model (no curve",
+        "  resistance); `vehicle.model: full3d` runs them.",
+        "- `track.vertical` (instead of `track.gradient`): first station 0, strictly",
+        "  increasing; `vertical_radius_m` 0 or >= 500; vertical curves (length R |di|,",
+        "  centred on the station) do not overlap and lie on the track.",
+        "- `track.irregularities.<channel>`: `pattern` needs `spacing_m` and exactly one of",
+        "  `file`, `samples_mm`; `psd` exactly one of `level`, `A_m_rad` (`level` for",
+        "  alignment and vertical only), `lambda_min_m < lambda_max_m`; full3d only.",
+        "- `vehicle.model: full3d`: the vehicle file has `full3d`, `carbody_mass_kg`,",
+        "  `bogie_wheelbase_m`, `bogie_distance_m` and 4 wheelsets.",
         "- `firmware.cycle_ms`: a whole number of microseconds.",
         "- `firmware.wheel_diameter_m`: one number, or one per tachometer.",
         "",

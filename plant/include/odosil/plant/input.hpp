@@ -10,6 +10,9 @@
 
 #include "odosil/plant/can_bus.hpp"
 #include "odosil/plant/sensor_params.hpp"
+#include "odosil/plant/track_geometry.hpp"
+#include "odosil/plant/track_irregularity.hpp"
+#include "odosil/plant/vehicle3d_params.hpp"
 
 namespace odosil::plant {
 
@@ -108,6 +111,9 @@ struct VehicleParams {
   TractionParams traction;
   BrakeParams brake;
   ContactParams contact;
+  /// Tightest horizontal curve the vehicle can run [m] (vehicle.min_curve_radius_m,
+  /// optional; default 150 m): track.horizontal is checked against it.
+  double min_curve_radius_m = 150.0;
 };
 
 struct TrainParams {
@@ -138,6 +144,15 @@ struct TrackParams {
   std::vector<BaliseGroup> balises;    ///< track.balises (optional), position_m increasing
   std::vector<RadarSurfaceZone> radar_surface = {RadarSurfaceZone{}};  ///< optional; default ballast
   std::vector<GnssZone> gnss_available = {GnssZone{}};                 ///< optional; default available
+  /// track.horizontal (optional): alignment elements; empty = a straight of length_m.
+  std::vector<AlignmentElement> horizontal;
+  /// track.vertical (optional, instead of track.gradient): gradient breaks with vertical-curve
+  /// radii; empty = the gradient zones as sharp breaks.
+  std::vector<GradientBreak> vertical;
+  /// track.irregularities (optional): imposed rail displacements, full3d model only.
+  TrackIrregularityParams irregularities;
+  /// Validation limits of the geometry (min radius from the vehicle; see track.hpp).
+  TrackGeometryLimits limits;
 };
 
 enum class PhaseMode { kTraction, kCruise, kCoast, kBrake, kEmergency, kHold };
@@ -206,6 +221,7 @@ struct PlantInput {
   bool wsp_enabled = true;        ///< switches.wsp
   bool anti_slip_enabled = true;  ///< switches.anti_slip
   VehicleModelKind vehicle_model = VehicleModelKind::kLongitudinal;  ///< vehicle.model (optional)
+  Vehicle3dParams vehicle3d;  ///< vehicle.full3d (optional; every key optional, defaults hs-bobo)
 };
 
 /// Parses and validates a plant input document. `file_label` prefixes error messages.

@@ -6,6 +6,18 @@
 // Tolerances used by the plant: relative 1e-9, absolute per state component from the
 // model (LongitudinalModel::abs_tolerances). Root functions locate phase switches and the
 // standstill latch; after a discrete change the caller re-initialises with reset().
+//
+// Structured mode (the full 3D model, 79 states): the Newton matrix A = I - gamma J is
+// solved by first eliminating the rows that have a diagonal and at most one other nonzero
+// (q' = qd of every position, wheel angles, pure first-order lags: 41-43 of 79 rows; found
+// from the Jacobian's nonzeros, once per Jacobian), then factorising the remaining Schur
+// complement (36-38 square) by Gaussian elimination with partial pivoting — the same linear
+// system, solved exactly, about 9x fewer flops than the 79 x 79 dense LU. The matrix is a
+// flat column-major array (CVODE's copy and I - gamma J at each setup are then vectorised). The Jacobian is CVODE's
+// difference quotient computed by the wrapper, and the first Jacobian after a reset() is the
+// previous segment's (the controllers reset every sample; a modified Newton iteration needs
+// only an approximate J, and a convergence failure makes CVODE ask again, computed afresh).
+// The result is deterministic: it depends only on the run's own history.
 #pragma once
 
 #include <memory>
@@ -21,13 +33,20 @@ class OdeSystem {
   virtual void roots(double t_s, const double* y, double* g) = 0;
 };
 
+/// The structured mode's direct solver on its own (for tests): x with A x = b, A n x n
+/// column-major; empty when A is singular.
+std::vector<double> structured_solve(int n, const std::vector<double>& a_colmajor, const std::vector<double>& b);
+
 class Integrator {
  public:
   enum class Result { kStep, kRoot, kStop };
   static constexpr int kMaxOrder = 5;
 
+  /// structured = false: SUNDIALS' dense LU and CVODE's difference-quotient Jacobian (the
+  /// longitudinal model). structured = true (the full 3D model): the structured direct solver
+  /// and Jacobian reuse over reset() described at the top of this file.
   Integrator(OdeSystem& system, int n, double rel_tol, const std::vector<double>& abs_tol,
-             double max_step_s);
+             double max_step_s, bool structured = false);
   ~Integrator();
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
@@ -50,9 +69,10 @@ class Integrator {
   std::vector<int> roots_found() const;
   long num_steps() const;  ///< internal steps over all segments
 
+  struct Impl;  ///< CVODE state (public so that the CVODE callbacks can reach it)
+
  private:
   void refresh_dense();
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_;
   double t_ = 0.0, tn_ = 0.0, hu_ = 0.0;

@@ -3,15 +3,29 @@
 // Every event is published on its channel with lcm_publish(). On a udpm:// URL the plant is
 // the time master of a lockstep with odosil-fw-runner --in-lcm URL (docs/interfaces.md,
 // "Live transport: LCM"): before the header it waits for the runner's "ready"
-// (ODOSIL_LOCKSTEP_ACK, cycle 0), and after each tick for the runner's acknowledgement of
-// that tick, whose event count must equal the events published in the cycle (a lost
-// datagram is an error, never a silent difference). After the last event it publishes
-// ODOSIL_END. Other providers (file://, memq://) are published to without lockstep.
+// (ODOSIL_LOCKSTEP_ACK, cycle 0); after each tick the runner acknowledges that tick with the
+// number of events it received in the cycle, which must equal the events published in it
+// (a lost or reordered datagram is an error, never a silent difference). After each tick
+// the plant goes on while at most `lockstep_window` of the events it published are not yet
+// acknowledged (0: it waits for each tick's acknowledgement before it simulates on); the
+// window is what the runner's socket must be able to hold unread, so it is chosen from
+// that socket's receive buffer (harness/src/odosil/transport.py). Before ODOSIL_END the
+// plant waits for every acknowledgement. There is no feedback from the runner, so the
+// window changes the overlap of the two processes, never an output. Acknowledgements may
+// arrive in any order; each one is matched to its tick.
+//
+// The acknowledgements are read from a socket of the link's own (joined to the URL's group
+// and port, read in this thread: no liblcm receive thread), with a socket filter that keeps
+// only LCM short messages on ODOSIL_LOCKSTEP_ACK; the filter is checked at start-up on a
+// loopback socket, and without it every datagram of the group is read and the others are
+// dropped here. The liblcm instance only publishes.
+// Other providers (file://, memq://) are published to without lockstep.
 // With `realtime`, each tick is held back until its simulated time has elapsed on the
 // monotonic wall clock since the header (HIL pacing: the only use of a wall clock).
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 
 struct _lcm_t;
@@ -24,7 +38,13 @@ struct LcmLinkOptions {
   bool realtime = false;
   double ready_timeout_s = 10.0;    ///< wait for the runner's "ready"
   double ack_timeout_s = 10.0;      ///< wait for each tick's acknowledgement
+  /// events the plant may have published beyond the runner's acknowledgements, after a tick
+  int lockstep_window = 32;
 };
+
+/// Whether the kernel socket filter of the acknowledgements works on this host (checked on
+/// a loopback socket pair: an acknowledgement passes, another channel does not).
+bool lcm_ack_filter_works();
 
 class LcmLink {
  public:
@@ -34,29 +54,41 @@ class LcmLink {
   LcmLink(const LcmLink&) = delete;
   LcmLink& operator=(const LcmLink&) = delete;
 
-  /// Publishes one encoded event; on the tick channel, paces and waits for the ack.
+  /// Publishes one encoded event; on the tick channel, paces and keeps the lockstep window.
   void publish(const char* channel, std::int64_t t_ns, const void* data, int size);
-  /// Publishes ODOSIL_END with the plant's exit status.
+  /// Waits for the outstanding acknowledgements (lockstep, unless an error came first) and
+  /// publishes ODOSIL_END with the plant's exit status.
   void finish(int status);
   bool lockstep() const { return lockstep_; }
-  /// The ODOSIL_LOCKSTEP_ACK handler (called from lcm_handle_timeout).
-  void on_ack(const void* data, int size);
+  /// Whether the acknowledgement socket filters in the kernel (else it drops in user space).
+  bool ack_filter() const { return ack_filter_; }
 
  private:
-  void wait_ack(std::int64_t cycle, std::int64_t t_ns, double timeout_s);
+  struct Pending { std::int64_t cycle, t_ns; std::int32_t events; bool acked; };
+  void open_ack_socket();
+  /// Reads the acknowledgements that have arrived, waiting up to timeout_ms for the first.
+  /// Returns whether one was taken.
+  bool read_acks(int timeout_ms);
+  void on_ack(std::int64_t cycle, std::int64_t t_ns, std::int32_t n_events);
+  /// Waits until at most `outstanding` ticks are unacknowledged.
+  /// Waits until at most `events` published events are unacknowledged.
+  void wait_acks(std::int64_t events, double timeout_s);
+  void wait_ready();
 
   LcmLinkOptions opt_;
   _lcm_t* lcm_ = nullptr;
+  int ack_fd_ = -1;
+  bool ack_filter_ = false;
   bool lockstep_ = false;
   bool started_ = false;
+  bool ready_ = false;
+  bool failed_ = false;               ///< a lockstep error was thrown: no waiting in finish()
   std::int64_t cycle_ = 0;            ///< ticks published
   std::int64_t last_tick_ns_ = 0;
   std::int32_t events_in_cycle_ = 0;  ///< events published since the last tick
   std::int64_t wall_start_ns_ = 0;
-  // last acknowledgement received
-  std::int64_t ack_cycle_ = -1;
-  std::int64_t ack_t_ns_ = 0;
-  std::int32_t ack_events_ = 0;
+  std::deque<Pending> pending_;       ///< ticks published, from the oldest unacknowledged
+  std::int64_t unacked_events_ = 0;   ///< events of the ticks not yet acknowledged
 };
 
 }  // namespace odosil::plant

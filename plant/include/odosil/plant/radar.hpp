@@ -16,10 +16,11 @@
 // Noise: v_r += sigma(v) z, sigma(v) = noise_floor_mps + noise_fraction |v|.
 // Surface (track.radar_surface zone map, at the reference point's position): each surface
 // has a quality figure (0..15), a dropout probability per frame and a relative bias
-// (radar_surface_properties(); smooth, wet or snowy surfaces scatter little energy back at
-// the beam's oblique incidence: weak echoes, more dropouts, an echo spectrum weighted
-// towards steeper incidence, i.e. under-reading). These figures are assumptions of the
-// bench (class-typical orders of magnitude), not measured values.
+// (RadarParams::surfaces, plant input sensors.radar.surfaces; smooth, wet or snowy surfaces
+// scatter little energy back at the beam's oblique incidence: weak echoes, more dropouts, an
+// echo spectrum weighted towards steeper incidence, i.e. under-reading). The defaults
+// (default_radar_surface_properties()) are assumptions of the bench (class-typical orders
+// of magnitude), not measured values. The reading is multiplied by (1 + bias_fraction).
 // Validity: |v| >= min_speed_mps, no dropout. An invalid frame has Speed 0, Direction 0
 // (unknown), Quality 0, Valid 0. Frames every 1/rate_hz (sample k at k*round(1e9/rate_hz)
 // ns, k >= 1), ready latency_s after the sample; alive counter and CRC-8 as every frame.
@@ -39,13 +40,6 @@
 namespace odosil::plant {
 
 constexpr std::uint32_t kRadarSpeedId = 0x110;
-
-struct RadarSurfaceProperties {
-  int quality;                 ///< RADAR_SPEED_Quality when valid (15 best)
-  double dropout_probability;  ///< per frame
-  double bias_fraction;        ///< relative reading error (negative: under-reading)
-};
-RadarSurfaceProperties radar_surface_properties(RadarSurface s);
 
 /// Reading of the beam(s) for ground speed v and beam tilt e (no noise, no surface).
 double radar_beam_speed(double v_mps, double beam_angle_rad, double tilt_rad, bool dual_beam);

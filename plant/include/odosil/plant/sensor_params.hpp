@@ -17,6 +17,17 @@ struct RadarSurfaceZone {
   RadarSurface surface = RadarSurface::kBallast;
 };
 
+/// What the radar gets from one surface (sensors.radar.surfaces.<surface>).
+struct RadarSurfaceProperties {
+  int quality;                 ///< RADAR_SPEED_Quality when valid (15 best)
+  double dropout_probability;  ///< per frame
+  double bias_fraction;        ///< relative reading error (negative: under-reading)
+};
+
+/// The bench's default figures per surface: assumptions of class-typical orders of
+/// magnitude, not measured values (docs/interfaces.md, "Radar, balises, GNSS").
+RadarSurfaceProperties default_radar_surface_properties(RadarSurface s);
+
 /// Doppler radar (plant/include/odosil/plant/radar.hpp has the model). Off unless enabled.
 struct RadarParams {
   bool enabled = false;
@@ -28,6 +39,12 @@ struct RadarParams {
   double noise_fraction = 0.003;
   double min_speed_mps = 0.5;            ///< below: no valid output
   double latency_s = 0.005;              ///< measurement instant to frame ready
+  /// per surface, indexed by RadarSurface (ballast, slab, water, snow)
+  RadarSurfaceProperties surfaces[4] = {default_radar_surface_properties(RadarSurface::kBallast),
+                                        default_radar_surface_properties(RadarSurface::kSlab),
+                                        default_radar_surface_properties(RadarSurface::kWater),
+                                        default_radar_surface_properties(RadarSurface::kSnow)};
+  const RadarSurfaceProperties& surface(RadarSurface s) const { return surfaces[static_cast<int>(s)]; }
 };
 
 /// Balise group on the track (track.balises).

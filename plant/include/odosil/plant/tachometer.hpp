@@ -22,7 +22,11 @@
 //   one, except missing_pulses (at a true rising edge the pulse is lost with `probability`:
 //   the line stays low until the next true rising edge), dead_channel (the channel's output
 //   keeps its level), dead (both outputs low) and stuck (both outputs keep their level). An
-//   output edge is emitted where an output level changes. extra_pulses: after a true falling
+//   output edge is emitted where an output level changes. A dead, stuck or dead_channel
+//   window by time also acts at its own start and end instants, as a real sensor does: a
+//   sensor that dies at t drops its high lines at t, and one that recovers at t shows its
+//   true levels from t, even at standstill where no true edge comes (a window by position
+//   acts at the true edges only: at standstill the position does not move). extra_pulses: after a true falling
 //   edge, with `probability`, a spurious pulse on that channel from pulse_width_s to
 //   2*pulse_width_s later. noise_burst: spurious pulses of pulse_width_s, Poisson-timed at
 //   rate_hz, each on channel A or B with equal chance (the line toggles and comes back).
@@ -100,6 +104,10 @@ class Tachometer {
   int level_true_[2] = {0, 0}, level_out_[2] = {0, 0};
   bool masked_[2] = {false, false};
   std::vector<double> next_noise_s_;  ///< next Poisson instant per fault (noise_burst)
+  std::vector<double> level_switch_s_;  ///< start and end instants of the time-windowed line faults, sorted
+  std::size_t next_switch_ = 0;
+  void apply_levels(double t_s, int first_channel);
+  void switches_until(double t_s, bool inclusive);
 };
 
 }  // namespace odosil::plant

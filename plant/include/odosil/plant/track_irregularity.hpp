@@ -81,6 +81,12 @@ class IrregularitySignal {
   /// Variance of the synthetic signal, sum a_k^2 / 2 [m^2] (0 for kNone; pattern: the
   /// samples' variance about their mean).
   double design_variance_m2() const;
+  /// d^k z / ds^k (k = derivative, 0..2) at s0 + j*ds, j = 0..n-1 (the run's table, built
+  /// once): the PSD sum by the rotation recurrence (cos, sin of Omega_k s advanced by
+  /// Omega_k ds), re-synchronised with the direct cos/sin every 256 samples so that rounding
+  /// cannot accumulate; equal to value_m() within ~1e-12 of the signal's amplitude.
+  /// Patterns and kNone: value_m() (derivative 0 only; otherwise zeros).
+  std::vector<double> tabulate(double s0_m, double ds_m, std::size_t n, int derivative = 0) const;
 
  private:
   IrregularityChannelParams::Kind kind_;
