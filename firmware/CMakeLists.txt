@@ -11,7 +11,8 @@ set(ODO_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/e2e.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/canrx.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scmt.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/ins.c)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ins.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/algo.c)
 
 # The core's flags (also reported by odosil-fw-runner --version).
 set(ODO_CORE_FLAGS -std=c99 -O2 -Wall -Wextra -Wconversion -Wshadow -Wstrict-prototypes

@@ -10,6 +10,10 @@
 #define ODO_CFG_CAN_RX_MAX_PER_STEP  64U      /**< frames read per step (fixed bound) */
 #define ODO_CFG_CAN_STALE_US         50000U   /**< an IMU frame older than this at the step is stale */
 #define ODO_CFG_IMU_TIMEOUT_US       100000U  /**< no valid IMU frame for this long: IMU lost */
+#define ODO_CFG_RADAR_TIMEOUT_US     200000U  /**< no RADAR_SPEED frame for this long (5 frames at 25 Hz): radar lost */
+#define ODO_CFG_RADAR_MIN_QUALITY    12U      /**< radar quality figure (0..15) below this: poor surface, speed not used */
+#define ODO_CFG_GNSS_TIMEOUT_US      3000000U /**< no GNSS_PVT frame for this long (3 fixes at 1 Hz): no fix */
+#define ODO_CFG_TACHO_DEAD_US        3000000U /**< a tachometer silent this long while the other axle rolls: dead (both channels) */
 #define ODO_CFG_SINGLE_CH_STEPS      3U       /**< steps with one channel silent before a channel fault */
 #define ODO_CFG_ACCEL_HIST_STEPS     5U       /**< baseline of the wheel acceleration (steps, < ODO_GIT_HIST) */
 
@@ -20,10 +24,11 @@
 #define ODO_CFG_CREEP_REL            0.015f /**< creep allowance of a credible (adhering) axle, relative */
 #define ODO_CFG_ACC_UNC_IMU_MPS2     0.35f  /**< accelerometer uncertainty in dead reckoning (gradient change, bias) */
 #define ODO_CFG_ACC_UNC_NOIMU_MPS2   1.2f   /**< acceleration uncertainty without accelerometer */
-#define ODO_CFG_OFFSET_TAU_S         2.0f   /**< time constant of the accelerometer offset calibration [s] */
+#define ODO_CFG_OFFSET_WINDOW_S      8.0f   /**< accelerometer offset calibration window: both axles credible and agreeing throughout [s] */
 #define ODO_CFG_RECOVER_STEPS        20U    /**< credible steps before an axle is re-adopted */
 #define ODO_CFG_STILL_STEPS          100U   /**< standstill-looking steps before dead reckoning ends at rest */
 #define ODO_CFG_RECOVER_MIN_MPS      1.0f   /**< an axle is re-adopted in dead reckoning only when it rolls faster; below, only rest (quiet accelerometer) ends it [m/s] */
+#define ODO_CFG_TACHO_DEAD_MIN_MPS   2.0f   /**< the other axle's speed above which a silent tachometer is dead, not at rest [m/s] */
 #define ODO_CFG_STILL_ACCEL_MPS2     0.1f   /**< |corrected accel| below this looks like rest */
 #define ODO_CFG_V_MAX_MPS            125.0f /**< no train runs faster (450 km/h): the speed bound before any measurement [m/s] */
 #define ODO_CFG_ACCEL_FULL_SCALE     32.7f  /**< accelerometer saturation [m/s^2] (DBC range) */

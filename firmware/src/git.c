@@ -260,8 +260,11 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
             {
                 const float dt_s = (float)dt_e * 1.0e-6f;
                 const float v = ((float)g->window_edges * len) / dt_s;
-                /* each latched stamp is within 1 us of its edge */
-                const float q = git_absf(v) * (2.0f / (float)dt_e);
+                /* each latched stamp is within 1 us of its edge; the mean over the window is
+                   the speed at some instant inside it, and the speed now differs from that by
+                   at most the adhesion bound times the time from the window's start to now */
+                const float span_s = dt_s + ((float)g->idle_us * 1.0e-6f);
+                const float q = (git_absf(v) * (2.0f / (float)dt_e)) + (ODO_CFG_ADHESION_ACCEL_MPS2 * span_s);
                 g->v_mps = v;
                 g->measured = true;
                 m->v_lo_mps = v - q;

@@ -9,9 +9,9 @@
  *     theta' = -w_y cos(phi) + w_z sin(phi)          (pitch, Euler kinematics)
  *     a      = f_x - b - g sin(theta)                (gravity on the gradient removed)
  *     v' = a, s' = v
- * Error state dx = [ds, dv, db, dtheta, dk0, dk1, ds_ref, dbg_y] with
+ * Error state dx = [ds, dv, db, dtheta, dk0, dk1, ds_ref, dbg_y, dk_r] with
  *     ds' = dv, dv' = -db - g cos(theta) dtheta + w_a, db' = w_b,
- *     dtheta' = cos(phi) dbg_y + w_th, dk' = w_k, dbg_y' = w_g.
+ *     dtheta' = cos(phi) dbg_y + w_th, dk' = w_k, dbg_y' = w_g, dk_r' = w_r.
  * bg_y is observed at standstill (zero angular rate) and, in motion, through the wheels
  * (a pitch drift shows as g sin(theta) in the speed); bg_x and bg_z are averaged at
  * standstill outside the filter (they enter only through the roll coupling).
@@ -20,7 +20,10 @@
  *     wheel i:  z = v_wheel_i = v / (1 + k_i)   (only when the axle is credible: no fault,
  *               not at standstill, wheel acceleration consistent with the INS acceleration)
  *     standstill (all wheels still, INS acceleration quiet): z = 0 = v, and z = w_y = bg_y
- *     radar:    z = v
+ *     radar:    z = v_radar = (v - a age) (1 + k_r)   (only frames that are valid, with a direction and
+ *               a quality of at least ODO_CFG_RADAR_MIN_QUALITY: a poor surface biases the reading
+ *               beyond its noise, so it is not used; k_r, the beam-angle scale error, calibrates
+ *               against the wheels while they are credible and carries the speed when they slide)
  *     balise:   z = (pos - pos_ref) - (s - s_ref), the distance between two balises, where
  *               ds_ref is the distance error at the previous balise (state 6, copied from
  *               ds at each balise): the wheel scales are observable through it.
@@ -28,6 +31,7 @@
  */
 #include <stddef.h>
 #include "ins.h"
+#include "algo.h"
 #include "odo_config.h"
 
 #define INS_F_BAD (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT)
@@ -51,13 +55,12 @@ const ins_params_t ins_default_params = {
     1.0f,    /* wheel_accel_gate_mps2 */
     0.01f,   /* zupt_sigma_mps */
     0.1f,    /* zupt_accel_mps2 */
-    6.0f     /* interval_sigma */
+    6.0f,    /* interval_sigma */
+    0.03f,   /* radar_sigma_fixed_mps (noise floor 0.01, LSB 0.003, 5 ms latency at 2.5 m/s^2 jerk margin) */
+    0.006f,  /* radar_sigma_rel (2 x the class-typical 0.3 % noise) */
+    0.02f,   /* radar_scale0 (beam angle 1.1 deg off at 45 deg: mounting tolerance and carbody pitch) */
+    2.0e-5f  /* radar_scale_rw_per_rts (pitch and bounce, beam surface changes within "good") */
 };
-
-static float ins_absf(float x)
-{
-    return (x < 0.0f) ? -x : x;
-}
 
 /* sin and cos of small angles (|x| < 0.5 rad: railway gradients and cant) by their series
    to x^7 / x^8 (error below 2e-7 there); larger angles are clamped. */
@@ -109,17 +112,6 @@ static float ins_sqrt_upper(float x)
     return y * 1.001f;
 }
 
-static int64_t ins_ceil_um(float d_m)
-{
-    const float um = d_m * 1.0e6f;
-    int64_t r = 0;
-    if (um > 0.0f)
-    {
-        r = (int64_t)um + 1;
-    }
-    return r;
-}
-
 static bool ins_finite(float x)
 {
     return (x == x) && (x < 3.0e38f) && (x > -3.0e38f);
@@ -140,7 +132,10 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
           (q->accel_noise_mps2_rthz >= 0.0f) && (q->accel_bias_rw_mps3_rthz >= 0.0f) && (q->pitch_rw_rad_rts >= 0.0f) &&
           (q->scale_rw_per_rts >= 0.0f) && (q->accel_bias0_mps2 >= 0.0f) && (q->pitch0_rad >= 0.0f) &&
           (q->wheel_accel_gate_mps2 > 0.0f) && (q->zupt_accel_mps2 >= 0.0f) && (q->gyro_bias0_rps >= 0.0f) &&
-          (q->gyro_bias_rw_rps_rts >= 0.0f) && (q->zaru_sigma_rps > 0.0f) && (q->zaru_tau_s > 0.0f)))
+          (q->gyro_bias_rw_rps_rts >= 0.0f) && (q->zaru_sigma_rps > 0.0f) && (q->zaru_tau_s > 0.0f) &&
+          (q->radar_sigma_fixed_mps > 0.0f) && (q->radar_sigma_rel >= 0.0f) && (q->radar_scale0 >= 0.0f) &&
+          ins_finite(q->radar_sigma_rel) && ins_finite(q->radar_scale0) && (q->radar_scale_rw_per_rts >= 0.0f) &&
+          ins_finite(q->radar_scale_rw_per_rts)))
     {
         return ODO_E_PARAM_RANGE;
     }
@@ -159,10 +154,12 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->P[INS_K0][INS_K0] = (k0 * k0) + 1.0e-8f;
     s->P[INS_K1][INS_K1] = (k0 * k0) + 1.0e-8f;
     s->P[INS_BG][INS_BG] = q->gyro_bias0_rps * q->gyro_bias0_rps;
+    s->P[INS_KR][INS_KR] = (q->radar_scale0 * q->radar_scale0) + 1.0e-8f;
     s->s_um = 0;
     s->s_frac_um = 0.0f;
     s->v = 0.0f;
     s->a = 0.0f;
+    s->a_hold = 0.0f;
     s->bias = 0.0f;
     s->pitch = 0.0f;
     s->roll = 0.0f;
@@ -173,6 +170,9 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->zaru_steps = 0U;
     s->k[0] = 0.0f;
     s->k[1] = 0.0f;
+    s->k_radar = 0.0f;
+    s->recover[0] = ODO_CFG_RECOVER_STEPS;
+    s->recover[1] = ODO_CFG_RECOVER_STEPS;
     s->ref_s_um = 0;
     s->ref_pos_um = 0;
     s->have_ref = false;
@@ -200,7 +200,26 @@ static void ins_inject(ins_state_t *s, const float dx[INS_N])
     s->k[0] += dx[INS_K0];
     s->k[1] += dx[INS_K1];
     s->gyro_bias_rps[1] += dx[INS_BG];
+    s->k_radar += dx[INS_KR];
     s->ref_s_um += (int64_t)dref_um;
+}
+
+/* Innovation variance H P H' + r of a scalar measurement. */
+static float ins_innov_var(const ins_state_t *s, const float h[INS_N], float r)
+{
+    float sv = r;
+    uint32_t i;
+    uint32_t j;
+    for (i = 0U; i < INS_N; i++)
+    {
+        float acc = 0.0f;
+        for (j = 0U; j < INS_N; j++)
+        {
+            acc += s->P[i][j] * h[j];
+        }
+        sv += h[i] * acc;
+    }
+    return sv;
 }
 
 /* Scalar update z = h(x) + n, var(n) = r, linearised H, innovation nu = z - h.
@@ -284,6 +303,7 @@ static void ins_propagate_cov(ins_state_t *s, float dt, float q_v, float f_tg, b
     s->P[INS_K0][INS_K0] += (q->scale_rw_per_rts * q->scale_rw_per_rts) * dt;
     s->P[INS_K1][INS_K1] += (q->scale_rw_per_rts * q->scale_rw_per_rts) * dt;
     s->P[INS_BG][INS_BG] += (q->gyro_bias_rw_rps_rts * q->gyro_bias_rw_rps_rts) * dt;
+    s->P[INS_KR][INS_KR] += (q->radar_scale_rw_per_rts * q->radar_scale_rw_per_rts) * dt;
 }
 
 /* Attitude with the gyro: roll (once its bias is known from standstill, within the steepest
@@ -320,7 +340,7 @@ static float ins_attitude(ins_state_t *s, const ins_input_t *in, float dt)
    x and z: a running mean over the first zaru_tau_s, then a first-order average. */
 static void ins_zaru(ins_state_t *s, const ins_input_t *in, float dt)
 {
-    float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f};
+    float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f};
     const float n_tau = s->prm.zaru_tau_s / dt;
     float k;
     (void)ins_update(s, h, in->w_rps[1] - s->gyro_bias_rps[1], s->prm.zaru_sigma_rps * s->prm.zaru_sigma_rps,
@@ -341,7 +361,7 @@ static void ins_zaru(ins_state_t *s, const ins_input_t *in, float dt)
 /* hold: at rest since the last step (zero-velocity update) with still wheels: the train has
    not moved; each wheel is within one edge of its newest edge, which the report adds, so
    neither the distance nor its variance grows. */
-static void ins_propagate(ins_state_t *s, const ins_input_t *in, float dt, bool hold)
+static void ins_propagate(ins_state_t *s, const ins_input_t *in, float dt, bool hold, bool in_still)
 {
     const ins_params_t *q = &s->prm;
     float q_v = (q->model_accel_mps2_rthz * q->model_accel_mps2_rthz) +
@@ -351,10 +371,18 @@ static void ins_propagate(ins_state_t *s, const ins_input_t *in, float dt, bool 
     if (in->imu_ok)
     {
         a = (in->f_mps2[0] - s->bias) - (INS_G_MPS2 * ins_sin(s->pitch));
+        s->a_hold = a;
     }
     else
     {
-        /* no accelerometer: the acceleration is unknown within adhesion */
+        /* no accelerometer: the last measured acceleration is carried while the wheels
+           turn (at rest, or on locked wheels, nothing says it goes on), and the acceleration
+           is otherwise unknown within adhesion; a braking train stops, it does not reverse */
+        a = in_still ? 0.0f : s->a_hold;
+        if (((s->v > 0.0f) && ((s->v + (a * dt)) < 0.0f)) || ((s->v < 0.0f) && ((s->v + (a * dt)) > 0.0f)))
+        {
+            a = -s->v / dt;
+        }
         q_v += ODO_CFG_ACC_UNC_NOIMU_MPS2 * ODO_CFG_ACC_UNC_NOIMU_MPS2;
     }
     s->a = a;
@@ -381,8 +409,8 @@ static void ins_powerup(ins_state_t *s, const ins_input_t *in, float dt)
     const float lo = (m0->v_lo_mps < m1->v_lo_mps) ? m0->v_lo_mps : m1->v_lo_mps;
     const float hi = (m0->v_hi_mps > m1->v_hi_mps) ? m0->v_hi_mps : m1->v_hi_mps;
     const float dd_m = (float)dd * 1.0e-6f;
-    const int64_t over = ins_ceil_um(dd_m - (lo * dt));
-    const int64_t under = ins_ceil_um((hi * dt) - dd_m);
+    const int64_t over = algo_ceil_um(dd_m - (lo * dt));
+    const int64_t under = algo_ceil_um((hi * dt) - dd_m);
     s->s_um += dd;
     if (m0->fresh || m1->fresh)
     {
@@ -408,22 +436,59 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
     const uint32_t ki = INS_K0 + i;
     bool used = false;
     bool cand = m->measured && m->fresh && ((m->status & (INS_F_BAD | ODO_SS_TACHO_STANDSTILL)) == 0U);
-    if (cand && m->accel_valid && in->imu_ok && (ins_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
+    if (cand && m->accel_valid && in->imu_ok && (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
     {
         cand = false;
         *st |= ODO_SS_TACHO_ACCEL_IMPL;
     }
     if (cand)
     {
-        float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+        const float pred = s->v / (1.0f + s->k[i]);
+        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
+        const float nu = m->v_mps - pred;
+        /* A sustained slide (braking) or slip (traction) at a constant ratio has the train's
+           acceleration, and without an accelerometer no wheel acceleration check exists at
+           all; meanwhile the speed variance grows until the innovation gate passes such a
+           wheel. In braking a wheel can only under-read, in traction only over-read: a wheel
+           is then taken only when it reads on the side a sliding (slipping) wheel cannot, or
+           within its own noise (gate_sigma of it with an accelerometer, one sigma without;
+           the phase is that of the last measured acceleration). Refusing is the safe side:
+           the interval keeps growing until a credible aid comes. */
+        const float phase = s->a_hold * s->v; /* < 0: braking, > 0: traction */
+        const float tol = in->imu_ok ? (q->gate_sigma * sig) : sig;
+        if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
+            (((phase < 0.0f) && ((nu * (float)m->dir) < -tol)) || ((phase > 0.0f) && ((nu * (float)m->dir) > tol))))
+        {
+            cand = false;
+            *st |= ((nu * (float)m->dir) > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
+        }
+    }
+    if (cand)
+    {
+        float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
         const float inv = 1.0f / (1.0f + s->k[i]);
         const float pred = s->v * inv;
-        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * ins_absf(m->v_mps));
+        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
         const float nu = m->v_mps - pred;
         h[INS_V] = inv;
         h[ki] = -pred * inv;
-        used = ins_update(s, h, nu, sig * sig, q->gate_sigma);
-        if (!used)
+        if (((s->a_hold * s->v) > 0.0f) && (s->recover[i] < ODO_CFG_RECOVER_STEPS))
+        {
+            /* traction: a wheel that slipped is re-adopted only after ODO_CFG_RECOVER_STEPS
+               cycles in a row inside the gate (creep in low adhesion passes the gate now and
+               then; each single pass taken would pull the distance and the wheel's scale) */
+            const float sv = ins_innov_var(s, h, sig * sig);
+            if ((nu * nu) <= ((q->gate_sigma * q->gate_sigma) * sv))
+            {
+                s->recover[i]++;
+                cand = false;
+            }
+        }
+        else
+        {
+            used = ins_update(s, h, nu, sig * sig, q->gate_sigma);
+        }
+        if ((!used) && cand)
         {
             /* a wheel faster than the train over-reads (slip), slower under-reads (slide) */
             *st |= ((nu * (float)m->dir) > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
@@ -433,7 +498,33 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
     {
         *st |= ODO_SS_TACHO_NOT_CREDIBLE;
     }
+    if ((*st & (ODO_SS_TACHO_SLIP | ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL | INS_F_BAD)) != 0U)
+    {
+        s->recover[i] = 0U;
+    }
+    else if (used)
+    {
+        s->recover[i] = ODO_CFG_RECOVER_STEPS;
+    }
+    else
+    {
+        /* recovering, or no edge this step */
+    }
     return used;
+}
+
+/* Radar: z = v_radar, the ground speed at the frame's stamp (age at most the stale bound),
+   h(x) = (v - a age)(1 + k_r); gated like the wheels. */
+static bool ins_radar(ins_state_t *s, const ins_input_t *in)
+{
+    float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    const uint32_t age = (in->radar_age_us < ODO_CFG_CAN_STALE_US) ? in->radar_age_us : ODO_CFG_CAN_STALE_US;
+    const float v_then = s->v - (s->a * ((float)age * 1.0e-6f));
+    const float g = 1.0f + s->k_radar;
+    const float sig = s->prm.radar_sigma_fixed_mps + (s->prm.radar_sigma_rel * algo_absf(in->radar_v_mps));
+    h[INS_V] = g;
+    h[INS_KR] = v_then;
+    return ins_update(s, h, in->radar_v_mps - (v_then * g), sig * sig, s->prm.gate_sigma);
 }
 
 /* The fix is the train's position at the frame's stamp: carried to this step by the speed
@@ -446,7 +537,7 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
     const int64_t pos_um = b->position_um + (int64_t)moved_um;
     if (s->have_ref)
     {
-        float h[INS_N] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f};
+        float h[INS_N] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.0f};
         const int64_t dz = (pos_um - s->ref_pos_um) - (s->s_um - s->ref_s_um);
         const float nu = (float)dz * 1.0e-6f;
         const float r = 2.0f * (b->accuracy_m * b->accuracy_m);
@@ -475,29 +566,20 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     bool used_any = false;
     bool all_still = true;
     bool zupt = false;
+    bool radar_used = false;
     uint32_t i;
     float dt;
     float len = 0.0f;
     float sd_v;
     int64_t half_um;
-    if ((s == NULL) || (p == NULL) || (in == NULL) || (r == NULL))
+    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
+                                            (in != NULL) ? in->dt_us : 0U);
+    if (rc != ODO_OK)
     {
-        return ODO_E_NULL;
-    }
-    if ((in->dt_us == 0U) || (p->tacho_count != ODO_TACHO_MAX))
-    {
-        return ODO_E_PARAM_RANGE;
+        return rc;
     }
     dt = (float)in->dt_us * 1.0e-6f;
-    for (i = 0U; i < ODO_TACHO_MAX; i++)
-    {
-        st[i] = in->axle[i].status;
-        if ((in->axle[i].status & ODO_SS_TACHO_STANDSTILL) == 0U)
-        {
-            all_still = false;
-        }
-        len = (in->axle[i].edge_length_m > len) ? in->axle[i].edge_length_m : len;
-    }
+    algo_scan_axles(in->axle, st, &all_still, &len);
     if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
     {
         ins_powerup(s, in, dt);
@@ -515,7 +597,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             const git_meas_t *m = &in->axle[k];
             const float hi = m->v_hi_mps - m->v_mps;
             const float lo = m->v_mps - m->v_lo_mps;
-            const float sq = s->prm.wheel_sigma_fixed_mps + (s->prm.wheel_sigma_rel * ins_absf(m->v_mps));
+            const float sq = s->prm.wheel_sigma_fixed_mps + (s->prm.wheel_sigma_rel * algo_absf(m->v_mps));
             float sig = (hi > lo) ? hi : lo;
             sig = (sig > sq) ? sig : sq;
             s->v = m->v_mps;
@@ -524,7 +606,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             s->P[INS_V][INS_V] = sig * sig;
             s->measured = true;
         }
-        ins_propagate(s, in, dt, s->still && all_still);
+        ins_propagate(s, in, dt, s->still && all_still, all_still);
         for (i = 0U; i < ODO_TACHO_MAX; i++)
         {
             if (ins_wheel(s, in, i, &st[i]))
@@ -536,11 +618,11 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
            with an acceleration consistent with 0 within its own uncertainty (pitch and bias;
            wide only before the pitch is known, e.g. at power-up on a gradient) */
         if (all_still && in->imu_ok &&
-            (ins_absf(s->a) < (s->prm.zupt_accel_mps2 +
+            (algo_absf(s->a) < (s->prm.zupt_accel_mps2 +
                                (s->prm.gate_sigma *
                                 ins_sqrt_upper(ins_accel_var(s))))))
         {
-            float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+            float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
             zupt = ins_update(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma);
             if (in->gyro_ok)
             {
@@ -548,11 +630,13 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             }
         }
         s->still = zupt;
-        if (in->radar_ok && (in->radar_sigma_mps > 0.0f))
+        if (in->radar_ok)
         {
-            float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-            (void)ins_update(s, h, in->radar_v_mps - s->v, in->radar_sigma_mps * in->radar_sigma_mps,
-                             s->prm.gate_sigma);
+            radar_used = ins_radar(s, in);
+            if (!radar_used)
+            {
+                ss |= ODO_SS_RADAR_NOT_USED;
+            }
         }
         if ((in->balise != NULL) && in->balise->pending)
         {
@@ -574,31 +658,23 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     {
         s->mode |= ODO_MODE_IMU_USED;
     }
-    if (s->measured && (!used_any) && (!zupt))
+    if (radar_used)
+    {
+        s->mode |= ODO_MODE_RADAR_USED;
+    }
+    if (s->measured && (!used_any) && (!zupt) && (!radar_used))
     {
         s->mode |= ODO_MODE_DEAD_RECKONING;
     }
-    for (i = 0U; i < ODO_TACHO_MAX; i++)
-    {
-        if ((st[i] & ODO_SS_TACHO_SLIP) != 0U)
-        {
-            s->mode |= ODO_MODE_SLIP;
-        }
-        if ((st[i] & ODO_SS_TACHO_SLIDE) != 0U)
-        {
-            s->mode |= ODO_MODE_SLIDE;
-        }
-        if ((st[i] & INS_F_BAD) != 0U)
-        {
-            s->mode |= ODO_MODE_DEGRADED;
-        }
-    }
+    s->mode |= algo_axle_modes(st);
     if (!in->imu_ok)
     {
         s->mode |= ODO_MODE_DEGRADED;
     }
-    if (used_any)
+    if (used_any || (all_still && ((st[0] & INS_F_BAD) == 0U) && ((st[1] & INS_F_BAD) == 0U)))
     {
+        /* a credible wheel, or both healthy axles observing rest over the whole detection
+           window (their age is then 0): the estimate rests on a measurement of now */
         s->age_us = (in->axle[0].age_us < in->axle[1].age_us) ? in->axle[0].age_us : in->axle[1].age_us;
     }
     else if (in->imu_ok)
@@ -609,10 +685,15 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     {
         s->age_us = ((0xFFFFFFFFU - s->age_us) > in->dt_us) ? (s->age_us + in->dt_us) : 0xFFFFFFFFU;
     }
+    if (radar_used)
+    {
+        const uint32_t ra = (in->radar_age_us < s->age_us) ? in->radar_age_us : s->age_us;
+        s->age_us = ra;
+    }
     s->status = ((st[0] | (st[1] << 8U)) | ss);
 
-    half_um = (ins_ceil_um(s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_S][INS_S])) + s->extra_um) +
-              ins_ceil_um(len);
+    half_um = (algo_ceil_um(s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_S][INS_S])) + s->extra_um) +
+              algo_ceil_um(len);
     sd_v = s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_V][INS_V]);
     r->d_est_um = s->s_um;
     r->d_min_um = s->s_um - half_um;
@@ -627,18 +708,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         r->v_max_mps = (in->axle[0].v_hi_mps > in->axle[1].v_hi_mps) ? in->axle[0].v_hi_mps : in->axle[1].v_hi_mps;
     }
     r->a_mps2 = s->a;
-    if (r->v_est_mps > 0.0f)
-    {
-        r->direction = (uint8_t)ODO_DIR_TOWARDS_A;
-    }
-    else if (r->v_est_mps < 0.0f)
-    {
-        r->direction = (uint8_t)ODO_DIR_TOWARDS_B;
-    }
-    else
-    {
-        r->direction = (uint8_t)ODO_DIR_UNKNOWN;
-    }
+    r->direction = algo_direction(r->v_est_mps, (uint8_t)ODO_DIR_UNKNOWN);
     r->standstill = all_still && zupt;
     r->resolution_m = len;
     r->age_us = s->age_us;

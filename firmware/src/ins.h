@@ -1,6 +1,6 @@
 /* ins.h - INS/GIT fusion (firmware.md, algorithm 2): error-state Kalman filter propagated
  * with the IMU, corrected by credible tachometers, zero velocity at standstill, balise fixes
- * and (ready for) a radar speed. */
+ * and the Doppler radar's ground speed (with its own scale error state). */
 #ifndef ODO_INS_H
 #define ODO_INS_H
 
@@ -16,6 +16,7 @@
 #define INS_K1   5U /**< wheel 1 scale error [-] */
 #define INS_SREF 6U /**< distance at the last balise [m] */
 #define INS_BG   7U /**< gyro y (pitch axis) bias [rad/s] */
+#define INS_KR   8U /**< radar scale error [-] */
 
 #define INS_G_MPS2 9.80665f /**< standard gravity [m/s^2] */
 
@@ -30,9 +31,9 @@ typedef struct
     uint32_t              imu_age_us;  /**< age of the newest accepted IMU_ACCEL frame [us] */
     const canrx_balise_t *balise;      /**< balise fix (pending or not), or NULL */
     uint32_t              balise_age_us; /**< time from the balise passage (frame stamp) to this step [us] */
-    bool                  radar_ok;    /**< a radar speed is available this step */
+    bool                  radar_ok;    /**< a new usable radar speed arrived this step (valid, quality, direction) */
     float                 radar_v_mps; /**< radar ground speed, signed [m/s] */
-    float                 radar_sigma_mps; /**< its 1-sigma [m/s] (from the quality) */
+    uint32_t              radar_age_us;/**< time from its frame's stamp to this step [us] */
     uint32_t              dt_us;       /**< step period [us] */
 } ins_input_t;
 

@@ -8,6 +8,7 @@
 #include "canrx.h"
 #include "scmt.h"
 #include "ins.h"
+#include "algo.h"
 
 #define ODO_INIT_MAGIC 0x0D0C0DE5U
 #define ODO_ID_REPORT_A 0x200U
@@ -66,6 +67,13 @@ odo_status_t odo_init(odo_state_t *st, const odo_params_t *params)
     {
         st->tx_counter[i] = 0U;
     }
+    st->tacho_dead[0] = false;
+    st->tacho_dead[1] = false;
+    st->kin_valid = false;
+    st->kin_dmin_um = 0;
+    st->kin_dmax_um = 0;
+    st->kin_vmin = 0.0f;
+    st->kin_vmax = 0.0f;
     st->prev_timer_us = now;
     st->init_magic = ODO_INIT_MAGIC;
     return ODO_OK;
@@ -244,6 +252,43 @@ static void odo_report_clear(odo_report_t *r, odo_status_t status, uint32_t now)
     r->mode = 0U;
 }
 
+/* A tachometer silent (both channels) for ODO_CFG_TACHO_DEAD_US while the other, healthy axle
+   rolls faster than ODO_CFG_TACHO_DEAD_MIN_MPS is dead: a channel fault on both channels
+   (odo.h), so that every algorithm isolates it as a fault rather than as a wheel at rest. It
+   stays dead until it gives an edge again. */
+static void odo_dead_tachos(odo_state_t *st, git_meas_t axle[ODO_TACHO_MAX])
+{
+    const uint32_t bad = ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT;
+    bool dead[ODO_TACHO_MAX] = {false, false};
+    uint32_t i;
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        const git_meas_t *o = &axle[(i + 1U) % ODO_TACHO_MAX];
+        const float vo = (o->v_mps < 0.0f) ? -o->v_mps : o->v_mps;
+        dead[i] = (st->git[i].idle_us >= ODO_CFG_TACHO_DEAD_US) && o->fresh && ((o->status & bad) == 0U) &&
+                  (vo > ODO_CFG_TACHO_DEAD_MIN_MPS);
+    }
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        if (axle[i].fresh)
+        {
+            st->tacho_dead[i] = false;
+        }
+        else if (dead[i])
+        {
+            st->tacho_dead[i] = true;
+        }
+        else
+        {
+            /* kept */
+        }
+        if (st->tacho_dead[i])
+        {
+            axle[i].status |= ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT;
+        }
+    }
+}
+
 static odo_status_t odo_read_can(odo_state_t *st, uint32_t now, uint32_t *ss)
 {
     odo_status_t rc = ODO_OK;
@@ -273,6 +318,100 @@ static odo_status_t odo_read_can(odo_state_t *st, uint32_t now, uint32_t *ss)
         *ss |= ODO_SS_CAN_RX_OVERFLOW;
     }
     return rc;
+}
+
+static int64_t odo_min64(int64_t a, int64_t b)
+{
+    return (a < b) ? a : b;
+}
+
+static int64_t odo_max64(int64_t a, int64_t b)
+{
+    return (a > b) ? a : b;
+}
+
+static float odo_minf(float a, float b)
+{
+    return (a < b) ? a : b;
+}
+
+static float odo_maxf(float a, float b)
+{
+    return (a > b) ? a : b;
+}
+
+/* The INS interval in steps without accelerometer. Nothing in the filter then detects a slide
+   or slip that develops within the adhesion bound (both axles alike, or tracked cycle by
+   cycle), so its own interval is no claim; nor is it after a radar correction of that state
+   (fault campaign, imu-outage-severe mu 0.08: true speed 0.3 m/s outside the radar-corrected
+   interval). Two bounds are: the kinematic one K, carried from the interval of the last step
+   with an accelerometer, with every acceleration within
+   +-ODO_CFG_ADHESION_ACCEL_MPS2, and, for the distance, SCMT's interval S (its dead reckoning
+   without an accelerometer takes the same bound) joined with the INS's own I. The distance
+   reported is K n (S u I) (should the two ever exclude each other, their union), the speed K;
+   both widened to hold the estimate. Before any aided step (no IMU fitted) only S u I. */
+static void odo_ins_unaided_bound(odo_state_t *st, bool accel_ok, const odo_report_t *b, odo_report_t *rep,
+                                  uint32_t dt_us)
+{
+    if (accel_ok)
+    {
+        st->kin_valid = true;
+        st->kin_dmin_um = rep->d_min_um;
+        st->kin_dmax_um = rep->d_max_um;
+        st->kin_vmin = rep->v_min_mps;
+        st->kin_vmax = rep->v_max_mps;
+    }
+    else
+    {
+        const float dt = (float)dt_us * 1.0e-6f;
+        int64_t lo = odo_min64(b->d_min_um, rep->d_min_um);
+        int64_t hi = odo_max64(b->d_max_um, rep->d_max_um);
+        float vlo = odo_minf(b->v_min_mps, rep->v_min_mps);
+        float vhi = odo_maxf(b->v_max_mps, rep->v_max_mps);
+        if (st->kin_valid)
+        {
+            st->kin_vmin -= ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
+            st->kin_vmax += ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
+            /* the end-of-step speed bounds are the extremes over the step; rounded outwards */
+            const float lo_um = (st->kin_vmin * dt) * 1.0e6f;
+            const float hi_um = (st->kin_vmax * dt) * 1.0e6f;
+            if (lo_um >= 0.0f)
+            {
+                st->kin_dmin_um += (int64_t)lo_um;
+            }
+            else
+            {
+                st->kin_dmin_um -= algo_ceil_um(-st->kin_vmin * dt);
+            }
+            if (hi_um >= 0.0f)
+            {
+                st->kin_dmax_um += algo_ceil_um(st->kin_vmax * dt);
+            }
+            else
+            {
+                st->kin_dmax_um -= (int64_t)(-hi_um);
+            }
+            if ((st->kin_dmin_um <= hi) && (st->kin_dmax_um >= lo))
+            {
+                lo = odo_max64(lo, st->kin_dmin_um);
+                hi = odo_min64(hi, st->kin_dmax_um);
+            }
+            else
+            {
+                lo = odo_min64(lo, st->kin_dmin_um);
+                hi = odo_max64(hi, st->kin_dmax_um);
+            }
+            /* the speed: K alone. SCMT's speed interval is no bound here: without an
+               accelerometer it follows a joint slide that builds within the adhesion bound too
+               (fault campaign, can-lost-severe mu 0.08: 0.927 speed containment) */
+            vlo = st->kin_vmin;
+            vhi = st->kin_vmax;
+        }
+        rep->d_min_um = odo_min64(lo, rep->d_est_um);
+        rep->d_max_um = odo_max64(hi, rep->d_est_um);
+        rep->v_min_mps = odo_minf(vlo, rep->v_est_mps);
+        rep->v_max_mps = odo_maxf(vhi, rep->v_est_mps);
+    }
 }
 
 odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
@@ -343,6 +482,7 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
             }
         }
     }
+    odo_dead_tachos(st, in.axle);
     /* the bus is read in every case: balise fixes come on it too */
     r = odo_read_can(st, now, &ss);
     if ((r != ODO_OK) && (rc == ODO_OK))
@@ -400,13 +540,19 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
     ins_in.imu_age_us = in.imu_age_us;
     ins_in.balise = &st->canrx.balise;
     ins_in.balise_age_us = now - st->canrx.balise.rx_us;
-    ins_in.radar_ok = false; /* no radar frame decoded yet */
-    ins_in.radar_v_mps = 0.0f;
-    ins_in.radar_sigma_mps = 0.0f;
+    ins_in.radar_ok = st->canrx.radar_pending;
+    ins_in.radar_v_mps = st->canrx.radar_v_mps;
+    ins_in.radar_age_us = now - st->canrx.radar_rx_us;
     ins_in.dt_us = dt;
     rep = &out->report[ODO_ALGO_INS_GIT];
     odo_report_clear(rep, ODO_OK, now);
     r = ins_step(&st->ins, &st->params, &ins_in, rep);
+    if (r == ODO_OK)
+    {
+        /* SCMT's interval joins in only from a good SCMT step */
+        const odo_report_t *b = (out->report[ODO_ALGO_SCMT].status == ODO_OK) ? &out->report[ODO_ALGO_SCMT] : rep;
+        odo_ins_unaided_bound(st, accel_ok, b, rep, dt);
+    }
     /* the INS report carries the step's status, but not SCMT's transmit failure */
     rep->status = r;
     if ((r == ODO_OK) && (rc != ODO_E_TX))

@@ -15,18 +15,13 @@
  */
 #include <stddef.h>
 #include "scmt.h"
+#include "algo.h"
 #include "odo_config.h"
 #ifdef ODO_TEST_PERTURB
 #include <math.h> /* test-only build: see scmt_measured */
 #endif
 
 #define SCMT_NONE (-1)
-#define SCMT_CALIB_CAP_US 0x40000000U
-
-static float scmt_absf(float x)
-{
-    return (x < 0.0f) ? -x : x;
-}
 
 static float scmt_maxf(float a, float b)
 {
@@ -57,17 +52,6 @@ static int32_t scmt_sign(float x)
 }
 
 /* Round a non-negative distance [m] up to whole micrometres. */
-static int64_t scmt_ceil_um(float d_m)
-{
-    const float um = d_m * 1.0e6f;
-    int64_t r = 0;
-    if (um > 0.0f)
-    {
-        r = (int64_t)um + 1;
-    }
-    return r;
-}
-
 odo_status_t scmt_init(scmt_state_t *s)
 {
     uint32_t i;
@@ -84,8 +68,13 @@ odo_status_t scmt_init(scmt_state_t *s)
     s->v_max = ODO_CFG_V_MAX_MPS;
     s->a_est = 0.0f;
     s->a_offset = 0.0f;
+    s->offset_unc = 0.0f;
     s->offset_valid = false;
+    s->calib_run = false;
     s->calib_us = 0U;
+    s->calib_int = 0.0f;
+    s->calib_v0 = 0.0f;
+    s->calib_e0 = 0.0f;
     s->a_trusted = 0.0f;
     s->dead_reckoning = false;
     s->dr_sign = 0;
@@ -115,11 +104,11 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
     }
     if (m->accel_valid)
     {
-        bool impl = (scmt_absf(m->a_mps2) > ODO_CFG_ADHESION_ACCEL_MPS2);
+        bool impl = (algo_absf(m->a_mps2) > ODO_CFG_ADHESION_ACCEL_MPS2);
         if (in->imu_ok && s->offset_valid)
         {
             const float a_imu = in->accel_x_mps2 - s->a_offset;
-            if (scmt_absf(m->a_mps2 - a_imu) > ODO_CFG_IMU_GATE_MPS2)
+            if (algo_absf(m->a_mps2 - a_imu) > (ODO_CFG_IMU_GATE_MPS2 + s->offset_unc))
             {
                 impl = true;
             }
@@ -159,10 +148,10 @@ static int32_t scmt_select(const scmt_state_t *s, const scmt_input_t *in, const 
     int32_t sel = SCMT_NONE;
     const float v0 = in->axle[0].v_mps;
     const float v1 = in->axle[1].v_mps;
-    const float gate = ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * scmt_maxf(scmt_absf(v0), scmt_absf(v1)));
+    const float gate = ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * scmt_maxf(algo_absf(v0), algo_absf(v1)));
     const bool braking = scmt_braking(s, in);
     /* in braking the faster axle is the more credible, in traction the slower */
-    const bool zero_first = braking ? (scmt_absf(v0) >= scmt_absf(v1)) : (scmt_absf(v0) <= scmt_absf(v1));
+    const bool zero_first = braking ? (algo_absf(v0) >= algo_absf(v1)) : (algo_absf(v0) <= algo_absf(v1));
     uint32_t first = 1U;
     uint32_t other;
     if (zero_first)
@@ -170,7 +159,7 @@ static int32_t scmt_select(const scmt_state_t *s, const scmt_input_t *in, const 
         first = 0U;
     }
     other = 1U - first;
-    *disagree = (scmt_absf(v0 - v1) > gate);
+    *disagree = (algo_absf(v0 - v1) > gate);
     if (*disagree)
     {
         st[other] |= braking ? ODO_SS_TACHO_SLIDE : ODO_SS_TACHO_SLIP;
@@ -200,25 +189,58 @@ static int32_t scmt_select(const scmt_state_t *s, const scmt_input_t *in, const 
     return sel;
 }
 
-static void scmt_calibrate_offset(scmt_state_t *s, const scmt_input_t *in, float a_wheel, float dt)
+/* Mean speed of the two (credible, agreeing) axles, and a bound on its error: the creep
+   allowance of an adhering wheel plus the axles' own measurement bounds. The wheel diameter
+   error, a common scale, is bounded where the window closes. */
+static float scmt_pair_speed(const scmt_input_t *in, float *err)
 {
-    float k = dt / ODO_CFG_OFFSET_TAU_S;
-    if (k > 1.0f)
+    const git_meas_t *m0 = &in->axle[0];
+    const git_meas_t *m1 = &in->axle[1];
+    const float v = 0.5f * (m0->v_mps + m1->v_mps);
+    const float q = 0.5f * (scmt_maxf(m0->v_hi_mps - m0->v_mps, m0->v_mps - m0->v_lo_mps) +
+                            scmt_maxf(m1->v_hi_mps - m1->v_mps, m1->v_mps - m1->v_lo_mps));
+    *err = (ODO_CFG_CREEP_REL * algo_absf(v)) + q;
+    return v;
+}
+
+/* Accelerometer offset (gravity share + bias) from the change of the axle speed over a window
+   of ODO_CFG_OFFSET_WINDOW_S in which every step qualified (both axles credible and agreeing,
+   IMU fresh): offset = (integral of the accelerometer - speed change) / window. Calibrating
+   from the wheel acceleration of the qualifying steps alone is biased by the selection: under
+   an anti-slip sawtooth both axles slip together while the slip builds (credible, a_wheel
+   above the train's) and drop back too fast to be credible, so only the build-up was taken,
+   and the offset followed it by the mean build-up acceleration (ref-mixed-20km, 1.2 m/s^2).
+   The speed change over an unbroken window contains the drop-back; its error is bounded by
+   the creep allowance at both ends and the diameter tolerance, which gives offset_unc. */
+static void scmt_calibrate_offset(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, float dt)
+{
+    float err = 0.0f;
+    const float v = scmt_pair_speed(in, &err);
+    if (!s->calib_run)
     {
-        k = 1.0f;
-    }
-    if (s->calib_us == 0U)
-    {
-        s->a_offset = in->accel_x_mps2 - a_wheel;
+        s->calib_run = true;
+        s->calib_us = 0U;
+        s->calib_int = 0.0f;
+        s->calib_v0 = v;
+        s->calib_e0 = err;
     }
     else
     {
-        s->a_offset += k * ((in->accel_x_mps2 - a_wheel) - s->a_offset);
-    }
-    s->calib_us = ((SCMT_CALIB_CAP_US - s->calib_us) > in->dt_us) ? (s->calib_us + in->dt_us) : SCMT_CALIB_CAP_US;
-    if ((float)s->calib_us >= (ODO_CFG_OFFSET_TAU_S * 1.0e6f))
-    {
-        s->offset_valid = true;
+        s->calib_int += in->accel_x_mps2 * dt;
+        s->calib_us += in->dt_us;
+        if ((float)s->calib_us >= (ODO_CFG_OFFSET_WINDOW_S * 1.0e6f))
+        {
+            const float w = (float)s->calib_us * 1.0e-6f;
+            const float dv = v - s->calib_v0;
+            s->a_offset = (s->calib_int - dv) / w;
+            s->offset_unc = ((s->calib_e0 + err) + (p->wheel_diameter_tolerance * algo_absf(dv))) / w;
+            s->offset_valid = true;
+            /* the next window starts here */
+            s->calib_us = 0U;
+            s->calib_int = 0.0f;
+            s->calib_v0 = v;
+            s->calib_e0 = err;
+        }
     }
 }
 
@@ -227,10 +249,10 @@ static void scmt_measured(scmt_state_t *s, const odo_params_t *p, const scmt_inp
     const git_meas_t *m = &in->axle[k];
     const float rel = p->wheel_diameter_tolerance + ODO_CFG_CREEP_REL;
     const int64_t dd = m->d_step_um;
-    const int64_t add = scmt_ceil_um((scmt_absf((float)dd) * 1.0e-6f) * rel);
+    const int64_t add = algo_ceil_um((algo_absf((float)dd) * 1.0e-6f) * rel);
     s->v_est = m->v_mps;
-    s->v_min = m->v_lo_mps - (scmt_absf(m->v_lo_mps) * rel);
-    s->v_max = m->v_hi_mps + (scmt_absf(m->v_hi_mps) * rel);
+    s->v_min = m->v_lo_mps - (algo_absf(m->v_lo_mps) * rel);
+    s->v_max = m->v_hi_mps + (algo_absf(m->v_hi_mps) * rel);
 #ifdef ODO_TEST_PERTURB
     /* Test only (CMake -DODO_TEST_PERTURB=ON, never a product build): the upper speed
        bound one ulp higher, to prove the golden vectors catch a 1-ulp change. */
@@ -248,7 +270,7 @@ static void scmt_measured(scmt_state_t *s, const odo_params_t *p, const scmt_inp
     {
         /* source change: this step's counted edges may overlap what the previous source
            already integrated, and the window boundary is uncertain by one edge */
-        const int64_t sw = ((dd < 0) ? -dd : dd) + scmt_ceil_um(m->edge_length_m);
+        const int64_t sw = ((dd < 0) ? -dd : dd) + algo_ceil_um(m->edge_length_m);
         s->over_um += sw;
         s->under_um += sw;
     }
@@ -276,8 +298,8 @@ static void scmt_powerup(scmt_state_t *s, const scmt_input_t *in, float dt)
     s->d_est_um += dd;
     if (m0->fresh || m1->fresh)
     {
-        s->over_um += scmt_ceil_um(dd_m - (lo * dt));
-        s->under_um += scmt_ceil_um((hi * dt) - dd_m);
+        s->over_um += algo_ceil_um(dd_m - (lo * dt));
+        s->under_um += algo_ceil_um((hi * dt) - dd_m);
     }
     /* else no edge on either axle: each wheel has moved less than one edge length since its
        newest edge (or power-up), which the report's one-edge allowance covers; integrating
@@ -295,15 +317,19 @@ static void scmt_enter_dr(scmt_state_t *s, const scmt_input_t *in)
        speed the axles showed over their history */
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
-        if (scmt_absf(in->axle[i].v_hist_ext_mps) > scmt_absf(ext))
+        /* only a speed in the direction of the estimate widens the restart: an opposite one
+           (pulses of a noise burst counted backwards) would set the dead-reckoning sign, and
+           the interval would then be clamped to the wrong side of zero */
+        if ((algo_absf(in->axle[i].v_hist_ext_mps) > algo_absf(ext)) &&
+            (scmt_sign(in->axle[i].v_hist_ext_mps) == scmt_sign(s->v_est)))
         {
             ext = in->axle[i].v_hist_ext_mps;
         }
     }
-    if (scmt_absf(ext) > scmt_absf(v_hist_top))
+    if (algo_absf(ext) > algo_absf(v_hist_top))
     {
         const float window_s = ((float)ODO_GIT_HIST * (float)in->dt_us) * 1.0e-6f;
-        const int64_t miss = scmt_ceil_um(scmt_absf(ext - v_hist_top) * window_s);
+        const int64_t miss = algo_ceil_um(algo_absf(ext - v_hist_top) * window_s);
         v_hist_top = ext;
         if (ext > 0.0f)
         {
@@ -330,6 +356,8 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
 {
     float a_used = s->a_trusted;
     float a_unc = ODO_CFG_ACC_UNC_NOIMU_MPS2;
+    float lo_rate;
+    float hi_rate;
     const float v0 = s->v_est;
     const float lo0 = s->v_min;
     const float hi0 = s->v_max;
@@ -339,16 +367,27 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     if (in->imu_ok)
     {
         a_used = in->accel_x_mps2 - s->a_offset;
-        a_unc = s->offset_valid ? ODO_CFG_ACC_UNC_IMU_MPS2 : (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
+        a_unc = s->offset_valid ? (ODO_CFG_ACC_UNC_IMU_MPS2 + s->offset_unc)
+                                : (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
         s->age_us = in->imu_age_us;
     }
     else
     {
         s->age_us = ((0xFFFFFFFFU - s->age_us) > in->dt_us) ? (s->age_us + in->dt_us) : 0xFFFFFFFFU;
     }
+    lo_rate = a_used - a_unc;
+    hi_rate = a_used + a_unc;
+    if (!in->imu_ok)
+    {
+        /* without an accelerometer a_used is the last wheel acceleration, which may be that
+           of a sliding (or re-adhering) wheel: the bounds take every acceleration a train can
+           have, within the adhesion bound, whatever a_used says */
+        lo_rate = scmt_minf(lo_rate, -ODO_CFG_ADHESION_ACCEL_MPS2);
+        hi_rate = scmt_maxf(hi_rate, ODO_CFG_ADHESION_ACCEL_MPS2);
+    }
     s->v_est += a_used * dt;
-    s->v_min += (a_used - a_unc) * dt;
-    s->v_max += (a_used + a_unc) * dt;
+    s->v_min += lo_rate * dt;
+    s->v_max += hi_rate * dt;
     /* a train carried by dead reckoning after a slide does not reverse (it brakes to rest) */
     if (s->dr_sign > 0)
     {
@@ -372,8 +411,8 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     whole = (int64_t)total;
     s->d_frac_um = total - (float)whole;
     s->d_est_um += whole;
-    s->over_um += scmt_ceil_um(d_est - (0.5f * (lo0 + s->v_min) * dt));
-    s->under_um += scmt_ceil_um((0.5f * (hi0 + s->v_max) * dt) - d_est);
+    s->over_um += algo_ceil_um(d_est - (0.5f * (lo0 + s->v_min) * dt));
+    s->under_um += algo_ceil_um((0.5f * (hi0 + s->v_max) * dt) - d_est);
 }
 
 odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, odo_report_t *r)
@@ -382,30 +421,28 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     bool cred[ODO_TACHO_MAX];
     bool disagree = false;
     bool all_still = true;
+    bool calib_open;
     int32_t sel;
     uint32_t i;
     float dt;
     float len = 0.0f;
-    if ((s == NULL) || (p == NULL) || (in == NULL) || (r == NULL))
+    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
+                                            (in != NULL) ? in->dt_us : 0U);
+    if (rc != ODO_OK)
     {
-        return ODO_E_NULL;
-    }
-    if ((in->dt_us == 0U) || (p->tacho_count != ODO_TACHO_MAX))
-    {
-        return ODO_E_PARAM_RANGE;
+        return rc;
     }
     dt = (float)in->dt_us * 1.0e-6f;
+    algo_scan_axles(in->axle, st, &all_still, &len);
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
-        st[i] = in->axle[i].status;
         cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
-        if ((in->axle[i].status & ODO_SS_TACHO_STANDSTILL) == 0U)
-        {
-            all_still = false;
-        }
-        len = scmt_maxf(len, in->axle[i].edge_length_m);
     }
     sel = scmt_select(s, in, cred, st, &disagree);
+    /* a calibration window stays open only through steps that qualify (below); any other
+       step breaks it, and the kept offset stays */
+    calib_open = s->calib_run;
+    s->calib_run = false;
 
     if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
     {
@@ -423,14 +460,14 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
             /* A locked wheel (at rest or dithering about one edge) reads about 0, which the
                carried interval admits once it reaches 0: an axle that slow is evidence of
                rest only with a quiet accelerometer (below), never of rolling. */
-            const bool rolling = moving && (scmt_absf(v) >= ODO_CFG_RECOVER_MIN_MPS);
+            const bool rolling = moving && (algo_absf(v) >= ODO_CFG_RECOVER_MIN_MPS);
             s->recover_n[i] = (cred[i] && inside && rolling && (!disagree)) ? (s->recover_n[i] + 1U) : 0U;
             if ((s->recover_n[i] >= ODO_CFG_RECOVER_STEPS) && (back == SCMT_NONE))
             {
                 back = (int32_t)i;
             }
-            if ((scmt_absf(in->axle[i].v_lo_mps) >= ODO_CFG_RECOVER_MIN_MPS) ||
-                (scmt_absf(in->axle[i].v_hi_mps) >= ODO_CFG_RECOVER_MIN_MPS))
+            if ((algo_absf(in->axle[i].v_lo_mps) >= ODO_CFG_RECOVER_MIN_MPS) ||
+                (algo_absf(in->axle[i].v_hi_mps) >= ODO_CFG_RECOVER_MIN_MPS))
             {
                 near_rest = false;
             }
@@ -440,7 +477,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
            accelerometer the carried interval itself must be near rest */
         {
             const bool admits_rest = (s->v_min <= 0.0f) && (s->v_max >= 0.0f);
-            const bool quiet = in->imu_ok ? (scmt_absf(in->accel_x_mps2 - s->a_offset) < ODO_CFG_STILL_ACCEL_MPS2)
+            const bool quiet = in->imu_ok ? (algo_absf(in->accel_x_mps2 - s->a_offset) < ODO_CFG_STILL_ACCEL_MPS2)
                                           : ((s->v_max <= ODO_CFG_RECOVER_MIN_MPS) && (s->v_min >= -ODO_CFG_RECOVER_MIN_MPS));
             s->still_n = ((all_still || near_rest) && admits_rest && quiet) ? (s->still_n + 1U) : 0U;
         }
@@ -467,9 +504,10 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     {
         s->measured = true;
         scmt_measured(s, p, in, (uint32_t)sel);
-        if (in->imu_ok && cred[0] && cred[1] && (!disagree) && in->axle[sel].accel_valid)
+        if (in->imu_ok && cred[0] && cred[1] && (!disagree))
         {
-            scmt_calibrate_offset(s, in, in->axle[sel].a_mps2, dt);
+            s->calib_run = calib_open;
+            scmt_calibrate_offset(s, p, in, dt);
         }
     }
     else
@@ -503,44 +541,26 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     {
         s->mode |= ODO_MODE_DEAD_RECKONING;
     }
+    s->mode |= algo_axle_modes(st);
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
-        if ((st[i] & ODO_SS_TACHO_SLIP) != 0U)
-        {
-            s->mode |= ODO_MODE_SLIP;
-        }
-        if ((st[i] & ODO_SS_TACHO_SLIDE) != 0U)
-        {
-            s->mode |= ODO_MODE_SLIDE;
-        }
-        if ((st[i] & (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT)) != 0U)
-        {
-            s->mode |= ODO_MODE_DEGRADED;
-        }
-        if (s->dead_reckoning || (!cred[i]))
+        /* not credible: a fault, dead reckoning, or a suspected slip or slide on an axle
+           that does not carry the speed */
+        const bool suspect = ((st[i] & (ODO_SS_TACHO_SLIP | ODO_SS_TACHO_SLIDE)) != 0U) &&
+                             (s->dead_reckoning || (s->last_axle != (int32_t)i));
+        if (s->dead_reckoning || (!cred[i]) || suspect)
         {
             st[i] |= ODO_SS_TACHO_NOT_CREDIBLE;
         }
     }
     s->standstill = all_still && (!s->dead_reckoning);
-    if (s->v_est > 0.0f)
-    {
-        s->direction = (uint8_t)ODO_DIR_TOWARDS_A;
-    }
-    else if (s->v_est < 0.0f)
-    {
-        s->direction = (uint8_t)ODO_DIR_TOWARDS_B;
-    }
-    else
-    {
-        /* at rest the last direction is kept */
-    }
+    s->direction = algo_direction(s->v_est, s->direction); /* at rest the last direction is kept */
     s->status = (st[0] | (st[1] << 8U)) | (disagree ? ODO_SS_AXLES_DISAGREE : 0U);
 
     r->d_est_um = s->d_est_um;
     /* the wheel may have moved up to one edge since its newest edge, either way */
-    r->d_min_um = s->d_est_um - s->over_um - scmt_ceil_um(len);
-    r->d_max_um = s->d_est_um + s->under_um + scmt_ceil_um(len);
+    r->d_min_um = s->d_est_um - s->over_um - algo_ceil_um(len);
+    r->d_max_um = s->d_est_um + s->under_um + algo_ceil_um(len);
     r->v_est_mps = s->v_est;
     r->v_min_mps = scmt_minf(s->v_min, s->v_est);
     r->v_max_mps = scmt_maxf(s->v_max, s->v_est);

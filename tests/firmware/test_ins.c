@@ -33,6 +33,11 @@ typedef struct
     uint32_t imu_phase;  /* us since the last IMU frame pair */
     double balise_pos[8];
     int n_balise, next_balise;
+    int radar;           /* RADAR_SPEED frames at 25 Hz */
+    uint32_t radar_quality;
+    double radar_scale;  /* reading = v (1 + radar_scale) */
+    uint32_t radar_phase;
+    uint8_t cnt_r;
     int contained;       /* distance inside [d_min, d_max] in every cycle */
     int speed_contained; /* speed inside [v_min, v_max] in every cycle */
     odo_output_t o;
@@ -92,6 +97,23 @@ static void rig_cycle(rig_t *r, double a, const double factor[2])
                             (float)(G * cos(r->theta)), r->t_us);
             fake_imu_gyro(r->cnt_g++, (float)r->gyro_bias[0], (float)r->gyro_bias[1], (float)r->gyro_bias[2],
                           r->t_us);
+        }
+        if (r->radar && (++r->radar_phase >= 40000U))
+        {
+            /* RADAR_SPEED per the DBC: quality nibble, speed 0.01 km/h, direction 1 (A), valid */
+            const double kmh100 = fabs(r->v * (1.0 + r->radar_scale)) * 3.6 / 0.01;
+            const uint32_t raw = (uint32_t)llround(kmh100);
+            uint8_t d[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+            r->radar_phase = 0U;
+            d[1] = (uint8_t)(r->radar_quality << 4U);
+            d[2] = (uint8_t)(raw & 0xFFU);
+            d[3] = (uint8_t)(raw >> 8U);
+            d[4] = (r->v * (1.0 + r->radar_scale) >= 0.01 / 3.6) ? (uint8_t)(0x01U | 0x04U) : 0U;
+            if (d[4] == 0U)
+            {
+                d[1] = 0U; d[2] = 0U; d[3] = 0U; /* invalid near standstill: all fields 0 */
+            }
+            fake_push_e2e(0x110U, r->cnt_r++, d, r->t_us);
         }
         if ((r->next_balise < r->n_balise) && (r->s >= r->balise_pos[r->next_balise]))
         {
@@ -338,6 +360,192 @@ static void test_ins_without_imu_frames_is_degraded_and_keeps_the_interval(void 
     assert_true(r.contained);
 }
 
+/* Both axles slide (15 % under-reading) while the train brakes and the accelerometer's bias
+   steps by 0.05 m/s^2: dead reckoning alone would drift by 0.05 t (0.5 m/s after 10 s). A radar
+   with a 1 % beam-angle scale error, calibrated against the adhering wheels beforehand,
+   keeps the speed within 0.15 m/s, and the filter has learnt its scale. */
+static void test_ins_radar_carries_the_speed_when_both_axles_slide(void **s)
+{
+    static rig_t r;
+    const double slide[2] = {0.85, 0.85};
+    uint32_t used = 0U;
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.radar = 1;
+    r.radar_quality = 15U;
+    r.radar_scale = 0.01;
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 4000; k++) /* to 40 m/s, wheels adhering */
+    {
+        rig_cycle(&r, 1.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++) /* 30 s cruise: the radar scale calibrates against the wheels */
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    assert_float_equal(st.ins.k_radar, 0.01, 0.004);
+    r.accel_bias = 0.05;
+    for (int k = 0; k < 1500; k++) /* 15 s at -1.2 m/s^2, both axles sliding */
+    {
+        rig_cycle(&r, -1.2, slide);
+        if (k >= 100)
+        {
+            assert_float_equal(ins_rep(&r)->v_est_mps, r.v, 0.15);
+            assert_true(ins_rep(&r)->sensor_status & ODO_SS_TACHO_NOT_CREDIBLE);
+        }
+        used += ((ins_rep(&r)->mode & ODO_MODE_RADAR_USED) != 0U) ? 1U : 0U;
+    }
+    /* one radar frame per 4 cycles, nearly all taken */
+    assert_true(used > 300U);
+    assert_false(ins_rep(&r)->sensor_status & ODO_SS_RADAR_NOT_USED);
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+}
+
+/* The same slide with the radar over a poor surface (quality 5, reading 5 % low): its speed is
+   not used (status says so) and the interval still holds the truth. */
+static void test_ins_radar_over_a_poor_surface_is_not_used(void **s)
+{
+    static rig_t r;
+    const double slide[2] = {0.85, 0.85};
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.radar = 1;
+    r.radar_quality = 5U;
+    r.radar_scale = -0.05;
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, 1.0, ADHERE);
+    }
+    for (int k = 0; k < 1000; k++)
+    {
+        rig_cycle(&r, -1.2, slide);
+        assert_false(ins_rep(&r)->mode & ODO_MODE_RADAR_USED);
+        if (k >= 10)
+        {
+            assert_true(ins_rep(&r)->sensor_status & ODO_SS_RADAR_NOT_USED);
+        }
+    }
+    assert_float_equal(st.ins.k_radar, 0.0, 0.0);
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+}
+
+/* Both axles slide at a constant 15 % under-reading for 10 s of braking: their acceleration
+   matches the train's, and the speed variance of dead reckoning grows until the innovation gate
+   would pass them. In braking a wheel cannot over-read: the filter must keep refusing wheels
+   that read low, so that the speed interval keeps the true speed (it did not: the sliding
+   wheels were taken after 9 s and the interval excluded the truth by 2 m/s). */
+static void test_ins_speed_interval_holds_through_a_sustained_slide_of_both_axles(void **s)
+{
+    static rig_t r;
+    const double slide[2] = {0.85, 0.85};
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, 1.0, ADHERE);
+    }
+    for (int k = 0; k < 2000; k++)
+    {
+        rig_cycle(&r, -1.2, slide);
+        if (k >= 10)
+        {
+            assert_true(ins_rep(&r)->mode & ODO_MODE_DEAD_RECKONING);
+        }
+    }
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+}
+
+/* Requirement: the safe interval (distance and speed) contains the truth in every cycle, also
+   with neither accelerometer nor radar (firmware.md, outputs; the interval is the safety
+   claim). The IMU frames stop while the train brakes at 0.8 m/s^2 and both axles build a slide
+   slowly: 10 % under-reading after 3 s, a wheel deceleration of about 1.7 m/s^2, within the
+   adhesion bound, the two axles alike. Nothing then tells the filter the wheels slide (fault
+   campaign, CAN frames lost at mu 0.08: distance and speed outside the INS interval); the
+   kinematic bound from the last aided interval must hold them. */
+static void test_ins_interval_holds_without_imu_frames_through_a_slowly_building_slide(void **s)
+{
+    static rig_t r;
+    double f[2];
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, 1.0, ADHERE);
+    }
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+    r.imu = 0;
+    for (int k = 0; k < 400; k++)
+    {
+        const double slide = (k < 300) ? (1.0 - (0.1 * (double)k / 300.0)) : 0.9;
+        f[0] = slide;
+        f[1] = slide;
+        rig_cycle(&r, -0.8, f);
+    }
+    assert_true(ins_rep(&r)->sensor_status & ODO_SS_IMU_TIMEOUT);
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+}
+
+/* A tachometer that stops giving edges while the other axle rolls at 20 m/s: after
+   ODO_CFG_TACHO_DEAD_US (3 s) it is a channel fault on both channels (dead), in both reports,
+   not only "not credible"; before that it is only not credible; the estimate goes on with the
+   other axle and the interval holds. */
+static void test_dead_tachometer_is_reported_as_a_channel_fault(void **s)
+{
+    static rig_t r;
+    const double dead0[2] = {0.0, 1.0};
+    const uint32_t both = ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT;
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    for (int k = 0; k < 200; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 2000; k++)
+    {
+        rig_cycle(&r, 1.0, ADHERE);
+    }
+    for (int k = 0; k < 400; k++)
+    {
+        rig_cycle(&r, 0.0, dead0);
+        for (uint32_t a = 0U; a < (uint32_t)ODO_ALGO_COUNT; a++)
+        {
+            const uint32_t ss = r.o.report[a].sensor_status;
+            if (k < 290)
+            {
+                assert_int_equal(ss & both, 0U);
+            }
+            if (k > 310)
+            {
+                assert_int_equal(ss & both, both);
+                assert_true(ss & ODO_SS_TACHO_NOT_CREDIBLE);
+            }
+        }
+    }
+    assert_true(ins_rep(&r)->mode & ODO_MODE_TACHO1_USED);
+    assert_true(ins_rep(&r)->mode & ODO_MODE_DEGRADED);
+    assert_true(r.contained);
+}
+
 static void test_ins_init_and_step_reject_null_and_bad_parameters(void **s)
 {
     ins_state_t is;
@@ -354,6 +562,12 @@ static void test_ins_init_and_step_reject_null_and_bad_parameters(void **s)
     assert_int_equal(ins_init(&is, &p, &q), ODO_E_PARAM_RANGE);
     q = ins_default_params;
     q.gyro_bias0_rps = -1.0f;
+    assert_int_equal(ins_init(&is, &p, &q), ODO_E_PARAM_RANGE);
+    q = ins_default_params;
+    q.radar_sigma_fixed_mps = 0.0f;
+    assert_int_equal(ins_init(&is, &p, &q), ODO_E_PARAM_RANGE);
+    q = ins_default_params;
+    q.radar_scale0 = (float)NAN;
     assert_int_equal(ins_init(&is, &p, &q), ODO_E_PARAM_RANGE);
     assert_int_equal(ins_init(&is, &p, NULL), ODO_OK);
     assert_int_equal(ins_step(NULL, &p, &in, &rep), ODO_E_NULL);
@@ -400,6 +614,11 @@ int main(void)
         cmocka_unit_test(test_ins_estimates_gyro_bias_at_standstill),
         cmocka_unit_test(test_ins_dead_reckons_with_a_bounded_interval_when_both_axles_lock),
         cmocka_unit_test(test_ins_without_imu_frames_is_degraded_and_keeps_the_interval),
+        cmocka_unit_test(test_ins_radar_carries_the_speed_when_both_axles_slide),
+        cmocka_unit_test(test_ins_radar_over_a_poor_surface_is_not_used),
+        cmocka_unit_test(test_ins_speed_interval_holds_through_a_sustained_slide_of_both_axles),
+        cmocka_unit_test(test_ins_interval_holds_without_imu_frames_through_a_slowly_building_slide),
+        cmocka_unit_test(test_dead_tachometer_is_reported_as_a_channel_fault),
         cmocka_unit_test(test_ins_init_and_step_reject_null_and_bad_parameters),
         cmocka_unit_test(test_ins_covariance_stays_symmetric_with_positive_diagonal),
     };

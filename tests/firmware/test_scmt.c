@@ -12,7 +12,7 @@
 
 #define L_TRUE 0.0036128315516282622
 
-typedef enum { SLIP_NONE, SLIDE_AXLE1, SLIP_AXLE0, LOCK_BOTH, LOCK_BOTH_CREEP } fault_t;
+typedef enum { SLIP_NONE, SLIDE_AXLE1, SLIP_AXLE0, LOCK_BOTH, LOCK_BOTH_CREEP, SAWTOOTH_BOTH_THEN_LOCK, SLIDE_BOTH_THEN_LOCK, NOISE_BURST_THEN_LOCK } fault_t;
 
 typedef struct
 {
@@ -22,7 +22,8 @@ typedef struct
     int imu;
     /* results */
     int contained_all;
-    int speed_contained_all;     /* v_true in [v_min, v_max] every cycle */
+    int speed_contained_all;     /* v_true in [v_min, v_max] every cycle (1 mm/s tolerance) */
+    int speed_contained_strict;  /* the same without tolerance */
     uint32_t first_mode;         /* mode of the first report */
     float first_v_min, first_v_max;
     uint32_t modes_after_first;  /* modes of every report but the first */
@@ -64,6 +65,7 @@ static void run(scen_t *sc, double duration_s)
     wheel_t w[2] = {{L_TRUE, 0}, {L_TRUE, 0}};
     double s = 0.0, v = sc->v0, sw[2] = {0.0, 0.0}, vw[2] = {v, v};
     int phase = 0;
+    double t_brake = -1.0; /* start of the braking phase [s] */
     uint32_t t = 0;
     uint8_t ctr = 0;
     double a = 0.0;
@@ -74,6 +76,7 @@ static void run(scen_t *sc, double duration_s)
     sc->worst_half_width_ratio = 0.0;
     sc->modes_seen = 0;
     sc->speed_contained_all = 1;
+    sc->speed_contained_strict = 1;
     sc->modes_after_first = 0;
     const int cycles = (int)(duration_s * 100.0);
     for (int k = 0; k < cycles; k++)
@@ -83,6 +86,7 @@ static void run(scen_t *sc, double duration_s)
             const double dt = 1e-6;
             t++;
             a = truth_a(sc, (double)t * 1e-6, v, &phase);
+            if ((phase == 2) && (t_brake < 0.0)) t_brake = (double)t * 1e-6;
             v += a * dt;
             if (v < 0.0) v = 0.0;
             s += v * dt;
@@ -91,7 +95,21 @@ static void run(scen_t *sc, double duration_s)
                 double target = v;
                 if ((sc->fault == SLIDE_AXLE1) && (j == 1) && (phase == 2)) target = 0.7 * v;
                 if ((sc->fault == SLIP_AXLE0) && (j == 0) && (phase == 0) && (t > 2000000U)) target = 1.25 * v;
-                if ((sc->fault == LOCK_BOTH) && (phase == 2)) target = 0.0;
+                if (((sc->fault == LOCK_BOTH) || (sc->fault == SAWTOOTH_BOTH_THEN_LOCK)) && (phase == 2)) target = 0.0;
+                /* anti-slip sawtooth on both (powered) axles, half a period apart: the slip
+                   builds at 0.6 m/s^2 for 0.5 s (0.3 m/s, 1.2 % of the speed: inside the creep
+                   allowance), then the traction cut lets the wheel drop back at the wheel
+                   dynamics' rate (as in ref-mixed-20km at mu 0.06) */
+                /* both axles slide alike from 2 s into the braking: 1.5 m/s^2 faster than the
+                   train for 0.3 s (a wheel deceleration within the adhesion bound, 0.45 m/s
+                   inside the creep allowance: credible), then lock */
+                if ((sc->fault == SLIDE_BOTH_THEN_LOCK) && (phase == 2))
+                {
+                    const double tb = ((double)t * 1e-6) - t_brake;
+                    target = (tb < 2.0) ? v : ((tb < 2.3) ? (v - 1.5 * (tb - 2.0)) : 0.0);
+                }
+                if ((sc->fault == NOISE_BURST_THEN_LOCK) && (phase == 2) && ((((double)t * 1e-6) - t_brake) >= 2.03)) target = 0.0;
+                if ((sc->fault == SAWTOOTH_BOTH_THEN_LOCK) && (phase == 1)) target = v + 0.6 * fmod(((double)t * 1e-6) + (0.25 * j), 0.5);
                 /* locked but creeping at 2 cm/s (an edge every 0.18 s): reads ~0, not at rest */
                 if ((sc->fault == LOCK_BOTH_CREEP) && (phase == 2)) target = 0.02;
                 /* wheel dynamics: reaches its target with at most 30 m/s^2 */
@@ -99,6 +117,13 @@ static void run(scen_t *sc, double duration_s)
                 const double step = 30.0 * dt;
                 vw[j] += (dv > step) ? step : ((dv < -step) ? -step : dv);
                 sw[j] += vw[j] * dt;
+                /* a noise burst on tachometer 1 from 2 s into the braking: 30 ms of edges
+                   counted backwards at 70 m/s (the wheel reads about -47 m/s) */
+                if ((sc->fault == NOISE_BURST_THEN_LOCK) && (j == 1) && (phase == 2))
+                {
+                    const double tb = ((double)t * 1e-6) - t_brake;
+                    if ((tb >= 2.0) && (tb < 2.03)) sw[j] -= 70.0 * dt;
+                }
                 fake_wheel_move(&w[j], (uint32_t)j, sw[j], t);
             }
             if (sc->imu && (t % 5000U) == 0U)
@@ -122,6 +147,11 @@ static void run(scen_t *sc, double duration_s)
         if (hw > sc->worst_half_width_ratio) sc->worst_half_width_ratio = hw;
         sc->modes_seen |= r->mode;
         if (!(r->v_min_mps <= (float)v + 1e-3f && (float)v - 1e-3f <= r->v_max_mps)) sc->speed_contained_all = 0;
+        if (!(r->v_min_mps <= (float)v && (float)v <= r->v_max_mps))
+        {
+            if (sc->speed_contained_strict) print_message("cycle %d: speed %.5f outside [%.5f, %.5f]\n", k, v, r->v_min_mps, r->v_max_mps);
+            sc->speed_contained_strict = 0;
+        }
         if (k == 0) { sc->first_mode = r->mode; sc->first_v_min = r->v_min_mps; sc->first_v_max = r->v_max_mps; }
         else sc->modes_after_first |= r->mode;
         if ((phase == 2) && (v < sc->v_top * 0.6) && (sc->mode_at_check == 0U) && (sc->fault != SLIP_AXLE0))
@@ -150,6 +180,19 @@ static void test_scmt_interval_contains_true_distance_in_nominal_run(void **s)
     assert_true(sc.worst_half_width_ratio <= 1.0);
     assert_float_equal(sc.d_est, sc.d_true, 0.005 * sc.d_true + 0.05);
     assert_false(sc.modes_seen & ODO_MODE_DEAD_RECKONING);
+}
+
+/* At low speed the period measurement spans tens of milliseconds (one edge is 3.6 mm): the mean
+   speed over the window lags the speed now by the acceleration times the window (and the time
+   since its newest edge). Starting from rest at 0.262 m/s^2 (the nominal run's power car), the
+   speed interval must hold the true speed in every cycle, without tolerance. */
+static void test_scmt_speed_interval_holds_while_accelerating_from_rest(void **s)
+{
+    scen_t sc = {0.0, 0.262, 3.0, 1.0, 0.8, 0.0, SLIP_NONE, 1, .contained_all = 0};
+    (void)s;
+    run(&sc, 16.0);
+    assert_true(sc.speed_contained_strict);
+    assert_true(sc.contained_all);
 }
 
 static void test_scmt_selects_faster_axle_in_braking(void **s)
@@ -193,6 +236,56 @@ static void test_scmt_dead_reckons_on_accelerometer_when_both_axles_lock(void **
     assert_true(sc.mode_at_check & ODO_MODE_IMU_USED);
     assert_true(sc.contained_all);
     assert_float_equal(sc.v_est_at_check, sc.v_true_at_check, 1.0);
+}
+
+/* Requirement: the dead-reckoning interval contains the truth (firmware.md, SCMT: "the
+   confidence interval grows faster while speed is not measured") also after an anti-slip
+   sawtooth on both axles. Regression (ref-mixed-20km): the offset was calibrated from the
+   wheel acceleration of the steps where both axles were credible, i.e. only while the slip
+   built up (the drop-back is beyond the adhesion bound), and followed the build-up
+   acceleration; dead reckoning on that offset then ran 1.2 m/s^2 off with a 0.35 m/s^2 bound. */
+static void test_scmt_dead_reckoning_contains_truth_after_anti_slip_sawtooth_on_both_axles(void **s)
+{
+    /* level track: the accelerometer reads the train's acceleration; 30 s of sawtooth in
+       the cruise, then both axles lock in braking at 0.8 m/s^2 */
+    scen_t sc = {0.0, 0.8, 25.0, 60.0, 0.8, 0.0, SAWTOOTH_BOTH_THEN_LOCK, 1, .contained_all = 0};
+    (void)s;
+    run(&sc, 130.0);
+    assert_true(sc.mode_at_check & ODO_MODE_DEAD_RECKONING);
+    assert_true(sc.mode_at_check & ODO_MODE_IMU_USED);
+    assert_true(sc.speed_contained_strict);
+    assert_true(sc.contained_all);
+}
+
+/* Requirement: the dead-reckoning interval without an accelerometer contains the truth
+   (firmware.md, SCMT: "or the last trusted deceleration"). Regression (fault campaign, CAN
+   frames lost at mu 0.08): the last trusted acceleration was that of axles already sliding
+   within the adhesion bound (2.3 m/s^2 against the train's 0.8), and +-1.2 m/s^2 around it
+   excluded the train's deceleration; without an accelerometer the bounds must take every
+   acceleration within the adhesion bound. */
+static void test_scmt_no_imu_dead_reckoning_contains_truth_after_axles_slid_before_locking(void **s)
+{
+    scen_t sc = {0.0, 0.8, 25.0, 5.0, 0.8, 0.0, SLIDE_BOTH_THEN_LOCK, 0, .contained_all = 0};
+    (void)s;
+    run(&sc, 80.0);
+    assert_true(sc.modes_seen & ODO_MODE_DEAD_RECKONING);
+    assert_true(sc.speed_contained_strict);
+    assert_true(sc.contained_all);
+}
+
+/* Requirement: the dead-reckoning interval contains the truth after a noise burst. Regression
+   (fault campaign, tacho1 noise_burst severe): entering dead reckoning restarted from the
+   largest history speed of either axle, here the burst's backward one, and took its sign for
+   the direction, so the interval was clamped to the wrong side of zero. Only a history speed
+   with the sign of the estimate may widen the restart. */
+static void test_scmt_dead_reckoning_after_a_backward_noise_burst_keeps_the_direction(void **s)
+{
+    scen_t sc = {0.0, 0.8, 25.0, 5.0, 0.8, 0.0, NOISE_BURST_THEN_LOCK, 1, .contained_all = 0};
+    (void)s;
+    run(&sc, 80.0);
+    assert_true(sc.modes_seen & ODO_MODE_DEAD_RECKONING);
+    assert_true(sc.speed_contained_strict);
+    assert_true(sc.contained_all);
 }
 
 static void test_scmt_interval_contains_truth_when_both_lock_without_imu(void **s)
@@ -276,11 +369,15 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scmt_interval_contains_true_distance_in_nominal_run),
+        cmocka_unit_test(test_scmt_speed_interval_holds_while_accelerating_from_rest),
         cmocka_unit_test(test_scmt_selects_faster_axle_in_braking),
         cmocka_unit_test(test_scmt_interval_contains_true_distance_when_axle_slides),
         cmocka_unit_test(test_scmt_selects_slower_axle_in_traction),
         cmocka_unit_test(test_scmt_dead_reckons_on_accelerometer_when_both_axles_lock),
+        cmocka_unit_test(test_scmt_dead_reckoning_contains_truth_after_anti_slip_sawtooth_on_both_axles),
         cmocka_unit_test(test_scmt_interval_contains_truth_when_both_lock_without_imu),
+        cmocka_unit_test(test_scmt_no_imu_dead_reckoning_contains_truth_after_axles_slid_before_locking),
+        cmocka_unit_test(test_scmt_dead_reckoning_after_a_backward_noise_burst_keeps_the_direction),
         cmocka_unit_test(test_scmt_locked_axles_reading_zero_are_not_taken_for_rest_while_sliding),
         cmocka_unit_test(test_scmt_powerup_while_moving_reports_no_motion_data_and_honest_interval),
         cmocka_unit_test(test_scmt_standstill_without_edges_interval_stays_within_initial_plus_one_edge),

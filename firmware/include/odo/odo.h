@@ -68,6 +68,10 @@ typedef enum
 #define ODO_SS_TACHO_SHIFT(i)      (8U * (uint32_t)(i))
 #define ODO_SS_TACHO_CH_A_FAULT    0x01U /**< channel A silent while B counts */
 #define ODO_SS_TACHO_CH_B_FAULT    0x02U /**< channel B silent while A counts */
+                                         /* both bits: the tachometer is dead, i.e. silent for ODO_CFG_TACHO_DEAD_US while
+                                            the other axle rolls faster than ODO_CFG_TACHO_DEAD_MIN_MPS, and kept until its
+                                            next edge (a wheel locked that long is also taken out: it is not credible
+                                            either way) */
 #define ODO_SS_TACHO_NOT_CREDIBLE  0x04U /**< axle not used this cycle (slip, slide, fault) */
 #define ODO_SS_TACHO_SLIP          0x08U /**< over-reading suspected (traction) */
 #define ODO_SS_TACHO_SLIDE         0x10U /**< under-reading suspected (braking) */
@@ -77,10 +81,10 @@ typedef enum
 #define ODO_SS_AXLES_DISAGREE      0x00010000U /**< the two axle speeds differ beyond the gate */
 #define ODO_SS_IMU_NOT_PRESENT     0x00020000U /**< parameters say no IMU */
 #define ODO_SS_IMU_TIMEOUT         0x00040000U /**< no valid IMU_ACCEL frame for ODO_CFG_IMU_TIMEOUT_US */
-#define ODO_SS_CAN_CRC_ERROR       0x00080000U /**< an IMU frame failed its CRC this cycle */
-#define ODO_SS_CAN_COUNTER_ERROR   0x00100000U /**< an IMU frame had a repeated or skipped alive counter this cycle */
-#define ODO_SS_CAN_STALE           0x00200000U /**< an IMU frame was older than ODO_CFG_CAN_STALE_US this cycle */
-#define ODO_SS_CAN_BAD_FRAME       0x00400000U /**< an IMU frame had a wrong DLC or format this cycle */
+#define ODO_SS_CAN_CRC_ERROR       0x00080000U /**< an IMU, radar or GNSS frame failed its CRC this cycle */
+#define ODO_SS_CAN_COUNTER_ERROR   0x00100000U /**< an IMU, radar or GNSS frame had a repeated or skipped alive counter this cycle */
+#define ODO_SS_CAN_STALE           0x00200000U /**< an IMU, radar or GNSS frame was older than ODO_CFG_CAN_STALE_US this cycle */
+#define ODO_SS_CAN_BAD_FRAME       0x00400000U /**< an IMU, radar or GNSS frame had a wrong DLC or format this cycle */
 #define ODO_SS_IMU_SATURATED       0x00800000U /**< an accelerometer axis at full scale */
 #define ODO_SS_IMU_FAULT           0x01000000U /**< the IMU's own status nibble is not 0 */
 #define ODO_SS_GYRO_TIMEOUT        0x02000000U /**< no valid IMU_GYRO frame for ODO_CFG_IMU_TIMEOUT_US */
@@ -88,6 +92,12 @@ typedef enum
 #define ODO_SS_CAN_TX_ERROR        0x08000000U /**< a report frame was refused by the transmitter */
 #define ODO_SS_TIMING              0x10000000U /**< the step period was out of range */
 #define ODO_SS_BALISE_ERROR        0x20000000U /**< a BTM_BALISE frame failed its checks, or a fix was rejected by the gate */
+#define ODO_SS_RADAR_NOT_USED      0x40000000U /**< a radar is fitted (a RADAR_SPEED frame was accepted since power-up) but its
+                                                    speed is not used this cycle: no valid output (near standstill, dropout),
+                                                    quality below ODO_CFG_RADAR_MIN_QUALITY (poor surface), timeout, frame
+                                                    errors, or rejected by the INS innovation gate */
+#define ODO_SS_GNSS_NO_FIX         0x80000000U /**< a GNSS receiver is fitted (a GNSS_PVT frame was accepted since power-up)
+                                                    but it has no valid fix now (tunnel, dropout, timeout, frame errors) */
 
 /* ---- mode bit field (odo_report_t.mode, ODO_DIAG Mode: 8 bits) ---- */
 #define ODO_MODE_TACHO0_USED     0x01U /**< tachometer 0 carries the speed */
@@ -99,6 +109,8 @@ typedef enum
 #define ODO_MODE_DEGRADED        0x40U /**< a sensor fault reduces the sources */
 #define ODO_MODE_NO_MOTION_DATA  0x80U /**< since power-up no speed measurement yet: speed interval is
                                               [-ODO_CFG_V_MAX_MPS, +ODO_CFG_V_MAX_MPS] (or its signed half) */
+/* bits above 7: in odo_report_t.mode and the LCM report only (the DBC Mode signal has 8 bits) */
+#define ODO_MODE_RADAR_USED      0x100U /**< INS/GIT: a radar speed corrected the estimate this cycle */
 
 /** Per tachometer parameters. */
 typedef struct
@@ -233,10 +245,26 @@ typedef struct
     float    gyro_rps[3];    /**< last accepted rate [rad/s] */
     e2e_rx_state_t balise_e2e;
     canrx_balise_t balise;   /**< newest balise fix (pending for one step) */
+    e2e_rx_state_t radar_e2e;
+    bool     radar_fitted;   /**< a RADAR_SPEED frame was accepted since power-up */
+    bool     radar_pending;  /**< a usable radar speed arrived this step */
+    bool     radar_usable;   /**< the last accepted RADAR_SPEED frame was usable and is fresh */
+    float    radar_v_mps;    /**< its signed ground speed [m/s] */
+    uint32_t radar_quality;  /**< its quality figure (0..15) */
+    uint32_t radar_rx_us;    /**< its rx stamp [us] */
+    uint32_t last_radar_us;  /**< rx stamp of the last accepted RADAR_SPEED frame (valid or not) */
+    e2e_rx_state_t gnss_e2e;
+    bool     gnss_fitted;    /**< a GNSS_PVT frame was accepted since power-up */
+    bool     gnss_fix;       /**< the last accepted GNSS_PVT frame had a fix, and it is fresh */
+    int64_t  gnss_pos_um;    /**< its along-track position [um] (diagnostics only, not fused) */
+    float    gnss_v_mps;     /**< its signed speed [m/s] (diagnostics only, not fused) */
+    float    gnss_accuracy_m;/**< its 1-sigma position accuracy [m] */
+    uint32_t last_gnss_us;   /**< rx stamp of the last accepted GNSS_PVT frame */
     uint32_t status;         /**< ODO_SS_* bits of this step */
 } canrx_state_t;
 
-#define INS_N 8U /**< error states: s, v, accel bias, pitch, wheel 0 scale, wheel 1 scale, s at last balise, gyro y bias */
+#define INS_N 9U /**< error states: s, v, accel bias, pitch, wheel 0 scale, wheel 1 scale, s at last balise, gyro y bias,
+                      radar scale */
 
 /** INS/GIT parameters (ins_ module): noise densities, gates, bounds. One place, SI units. */
 typedef struct
@@ -259,6 +287,10 @@ typedef struct
     float zupt_sigma_mps;         /**< 1-sigma of the zero-velocity pseudo-measurement [m/s] */
     float zupt_accel_mps2;        /**< |INS accel| below this (with still wheels) allows a zero-velocity update [m/s^2] */
     float interval_sigma;         /**< safe interval half-width [standard deviations] */
+    float radar_sigma_fixed_mps;  /**< 1-sigma radar speed noise, fixed part (noise floor, 0.01 km/h LSB, latency) [m/s] */
+    float radar_sigma_rel;        /**< 1-sigma radar speed noise, relative part */
+    float radar_scale0;           /**< initial 1-sigma radar scale error (beam angle: mounting tolerance, pitch) */
+    float radar_scale_rw_per_rts; /**< radar scale error random walk [1/sqrt(s)] */
 } ins_params_t;
 
 /** INS/GIT state (ins_ module). */
@@ -270,12 +302,15 @@ typedef struct
     float    s_frac_um;        /**< sub-micrometre remainder of s_um */
     float    v;                /**< nominal speed [m/s] */
     float    a;                /**< nominal acceleration of the last step [m/s^2] */
+    float    a_hold;           /**< acceleration of the last step with an accelerometer [m/s^2] (carried through an IMU outage) */
     float    bias;             /**< accelerometer x bias [m/s^2] */
     float    pitch;            /**< pitch (nose up positive) [rad] */
     float    roll;             /**< roll (cant) [rad], nominal only */
     float    gyro_bias_rps[3]; /**< gyro biases x, y, z [rad/s]; y is a filter state, x and z are averaged at standstill */
     uint32_t zaru_steps;       /**< standstill steps that averaged the x and z biases (saturating) */
     float    k[ODO_TACHO_MAX]; /**< wheel scale errors: D_true = D_cfg * (1 + k) */
+    float    k_radar;          /**< radar scale error: reading = v (1 + k_radar) */
+    uint32_t recover[ODO_TACHO_MAX]; /**< consecutive cycles each wheel passed every check since it last failed one in traction (saturating) */
     int64_t  ref_s_um;         /**< nominal distance at the last balise [um] */
     int64_t  ref_pos_um;       /**< position of the last balise [um] */
     bool     have_ref;         /**< a balise has been passed */
@@ -300,8 +335,13 @@ typedef struct
     float    v_max;
     float    a_est;
     float    a_offset;        /**< calibrated accelerometer offset (gravity share + bias) [m/s^2] */
+    float    offset_unc;      /**< bound on the error of a_offset [m/s^2] (from its calibration window) */
     bool     offset_valid;
-    uint32_t calib_us;        /**< time spent calibrating the offset [us] (saturating) */
+    bool     calib_run;       /**< a calibration window is open (every step since its start qualified) */
+    uint32_t calib_us;        /**< length of the open calibration window [us] */
+    float    calib_int;       /**< integral of the accelerometer over the open window [m/s] */
+    float    calib_v0;        /**< mean axle speed at the start of the open window [m/s] */
+    float    calib_e0;        /**< bound on the error of calib_v0 [m/s] */
     float    a_trusted;       /**< last trusted acceleration (no IMU dead reckoning) */
     bool     dead_reckoning;
     int32_t  dr_sign;         /**< direction of motion when dead reckoning began (+1/-1/0) */
@@ -325,7 +365,13 @@ typedef struct
     scmt_state_t  scmt;
     ins_state_t   ins;
     uint32_t      prev_timer_us;
+    bool          tacho_dead[ODO_TACHO_MAX]; /**< declared dead (odo.c), until its next edge */
     uint8_t       tx_counter[4]; /**< alive counters of ODO_REPORT_A/B/C and ODO_DIAG */
+    bool          kin_valid;     /**< kin_* started from the INS interval of a step with an accelerometer */
+    int64_t       kin_dmin_um;   /**< kinematic bound of the INS without accelerometer (odo.c) [um] */
+    int64_t       kin_dmax_um;
+    float         kin_vmin;      /**< [m/s] */
+    float         kin_vmax;
     uint32_t      init_magic;    /**< ODO_INIT_MAGIC once odo_init() succeeded */
 } odo_state_t;
 

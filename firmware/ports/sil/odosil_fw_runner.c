@@ -1,10 +1,13 @@
 /* odosil-fw-runner - feeds an odosil event stream (LCM log) to the firmware through the SIL
  * HAL and writes the reports stream. Host only (stdio, heap). See docs/interfaces.md. */
 #define _GNU_SOURCE
+#include <errno.h>
+#include <fcntl.h>
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <lcm/eventlog.h>
 #include "odo_sil_port.h"
 #include "sil_lcm_input.h"
@@ -23,117 +26,120 @@
 #endif
 
 #define LOG_HEADER_BYTES 28
-#define TAP_HIST (1U << 20) /* magic, event number, timestamp, channel length, data length */
+#define LOG_MAGIC 0xEDA1DA01U
+#define IN_CHUNK ((size_t)1 << 20) /* initial input buffer; grows for a larger event */
 
-/* Counting (and optionally recording) stream under liblcm's reader: gives byte offsets on
- * pipes too, and a byte-identical copy of what was read. */
+/* The event stream's reader (--in FILE|-): the LCM-log framing is walked in a buffer that
+ * is refilled with read(2), and each event is handed out as a view into that buffer (no
+ * copy, no allocation per event). An event is taken only when it is complete and its
+ * header is sane (magic, channel length 1..999 as liblcm's reader requires, data length
+ * <= 256 MiB); otherwise the stream is damaged at the event's byte offset. Offsets count
+ * on pipes too, and --record gets a byte-identical copy of what was read. */
 typedef struct
 {
-    FILE *src;
+    int fd;
     FILE *record;
-    uint64_t pos;          /* logical position of the reader */
-    uint64_t raw_pos;      /* bytes taken from the source so far */
-    uint8_t *hist;         /* the last TAP_HIST source bytes (ring), for backward seeks */
-    uint64_t event_start;  /* offset of the event being framed */
-    uint8_t hdr[LOG_HEADER_BYTES];
-    uint32_t hdr_n;        /* header bytes of the current event seen */
-    uint64_t body_left;    /* channel + data bytes of the current event still to come */
-    int damaged;           /* framing broken at event_start */
+    uint8_t *buf;
+    size_t cap;            /* bytes allocated */
+    size_t len;            /* bytes held */
+    size_t off;            /* first unread byte */
+    uint64_t base;         /* stream offset of buf[0] */
+    uint64_t event_start;  /* stream offset of the event being framed */
+    int eof;
+    int read_failed;
     int record_failed;
-} tap_t;
+} evin_t;
+
+/* One event: channel (not NUL-terminated) and data. */
+typedef struct
+{
+    const char *channel;
+    size_t channellen;
+    const uint8_t *data;
+    int datalen;
+} ev_view_t;
 
 static uint32_t be32(const uint8_t *b)
 {
     return ((uint32_t)b[0] << 24) | ((uint32_t)b[1] << 16) | ((uint32_t)b[2] << 8) | (uint32_t)b[3];
 }
 
-/* Frames the log as it streams by (liblcm's reader silently resynchronises on a bad magic,
- * so the damage offset is found here). */
-static void tap_frame(tap_t *t, const uint8_t *b, size_t n)
+/* At least `need` unread bytes in the buffer; 0 if the source ended (or failed) first. */
+static int evin_fill(evin_t *r, size_t need)
 {
-    size_t i = 0;
-    while ((i < n) && !t->damaged)
+    while ((r->len - r->off) < need)
     {
-        if (t->hdr_n < LOG_HEADER_BYTES)
+        ssize_t n;
+        if (r->eof) return 0;
+        if (r->off > 0U)
         {
-            t->hdr[t->hdr_n++] = b[i++];
-            if (t->hdr_n == LOG_HEADER_BYTES)
+            memmove(r->buf, r->buf + r->off, r->len - r->off);
+            r->base += r->off;
+            r->len -= r->off;
+            r->off = 0;
+        }
+        if (r->len == r->cap)
+        {
+            /* doubled only when full: a header that lies about its length costs at most
+             * twice the bytes that really follow it */
+            const size_t cap = 2U * r->cap;
+            uint8_t *b = realloc(r->buf, cap);
+            if (b == NULL)
             {
-                const uint32_t ch = be32(&t->hdr[20]);
-                const uint32_t dl = be32(&t->hdr[24]);
-                if ((be32(t->hdr) != 0xEDA1DA01U) || (ch > 1024U) || (dl > 0x10000000U))
-                {
-                    t->damaged = 1;
-                }
-                t->body_left = (uint64_t)ch + (uint64_t)dl;
+                r->eof = 1;
+                r->read_failed = 1;
+                return 0;
             }
+            r->buf = b;
+            r->cap = cap;
         }
-        else
+        n = read(r->fd, r->buf + r->len, r->cap - r->len);
+        if (n < 0)
         {
-            const uint64_t take = ((uint64_t)(n - i) < t->body_left) ? (uint64_t)(n - i) : t->body_left;
-            i += (size_t)take;
-            t->body_left -= take;
+            if (errno == EINTR) continue;
+            r->eof = 1;
+            r->read_failed = 1;
+            return 0;
         }
-        if ((t->hdr_n == LOG_HEADER_BYTES) && (t->body_left == 0U) && !t->damaged)
+        if (n == 0)
         {
-            t->event_start += LOG_HEADER_BYTES + (uint64_t)be32(&t->hdr[20]) + (uint64_t)be32(&t->hdr[24]);
-            t->hdr_n = 0;
+            r->eof = 1;
+            return 0;
         }
+        if ((r->record != NULL) && (fwrite(r->buf + r->len, 1, (size_t)n, r->record) != (size_t)n)) r->record_failed = 1;
+        r->len += (size_t)n;
     }
+    return 1;
 }
 
-static ssize_t tap_read(void *cookie, char *buf, size_t size)
+/* 1: the next event is in *v (valid until the next call); 0: the stream ended after a
+ * complete event; -1: damaged or cut at r->event_start. */
+static int evin_next(evin_t *r, ev_view_t *v)
 {
-    tap_t *t = cookie;
-    size_t n;
-    if (t->pos < t->raw_pos)
-    {
-        /* replay after a backward seek (liblcm peeks at the next magic) */
-        size_t i;
-        n = (size_t)(t->raw_pos - t->pos);
-        if (n > size) n = size;
-        for (i = 0; i < n; i++) buf[i] = (char)t->hist[(t->pos + i) % TAP_HIST];
-        t->pos += n;
-        return (ssize_t)n;
-    }
-    n = fread(buf, 1, size, t->src);
-    if ((n > 0U) && (t->record != NULL) && (fwrite(buf, 1, n, t->record) != n))
-    {
-        t->record_failed = 1;
-    }
-    {
-        size_t i;
-        for (i = 0; i < n; i++) t->hist[(t->raw_pos + i) % TAP_HIST] = (uint8_t)buf[i];
-    }
-    tap_frame(t, (const uint8_t *)buf, n);
-    t->raw_pos += n;
-    t->pos += n;
-    return (ssize_t)n;
+    const uint8_t *h;
+    uint32_t ch, dl;
+    size_t total;
+    r->event_start = r->base + (uint64_t)r->off;
+    if (!evin_fill(r, LOG_HEADER_BYTES)) return ((r->len == r->off) && !r->read_failed) ? 0 : -1;
+    h = r->buf + r->off;
+    ch = be32(&h[20]);
+    dl = be32(&h[24]);
+    if ((be32(h) != LOG_MAGIC) || (ch == 0U) || (ch >= 1000U) || (dl > 0x10000000U)) return -1;
+    total = LOG_HEADER_BYTES + (size_t)ch + (size_t)dl;
+    if (!evin_fill(r, total)) return -1;
+    h = r->buf + r->off;
+    v->channel = (const char *)&h[LOG_HEADER_BYTES];
+    v->channellen = ch;
+    v->data = &h[LOG_HEADER_BYTES + ch];
+    v->datalen = (int)dl;
+    r->off += total;
+    return 1;
 }
 
-static int tap_seek(void *cookie, off64_t *offset, int whence)
+static int ev_is(const ev_view_t *v, const char *channel)
 {
-    tap_t *t = cookie;
-    int64_t target;
-    if (whence == SEEK_SET) target = *offset;
-    else if (whence == SEEK_CUR) target = (int64_t)t->pos + *offset;
-    else return -1;
-    if ((target < 0) || ((uint64_t)target > t->raw_pos) || ((t->raw_pos - (uint64_t)target) > TAP_HIST)) return -1;
-    t->pos = (uint64_t)target;
-    *offset = target;
-    return 0;
-}
-
-static int tap_close(void *cookie)
-{
-    tap_t *t = (tap_t *)cookie;
-    int rc = 0;
-    if ((t->src != NULL) && (t->src != stdin))
-    {
-        rc = fclose(t->src);
-    }
-    t->src = NULL;
-    return rc;
+    const size_t n = strlen(channel);
+    return (v->channellen == n) && (memcmp(v->channel, channel, n) == 0);
 }
 
 static void usage(FILE *f)
@@ -185,17 +191,42 @@ static int header_strings_ok(const void *data, int len)
 static sil_lcm_input_t *g_lcm_in; /* --in-lcm: the runner's messages are also published there */
 static sil_socketcan_t *g_can_socket; /* --can-socket: transmitted frames also go out there */
 
-static int write_event(lcm_eventlog_t *out, int64_t *num, int64_t t_ns, const char *ch, void *data, int len)
+static void put_be32(uint8_t *b, uint32_t v)
 {
-    lcm_eventlog_event_t ev;
+    b[0] = (uint8_t)(v >> 24);
+    b[1] = (uint8_t)(v >> 16);
+    b[2] = (uint8_t)(v >> 8);
+    b[3] = (uint8_t)v;
+}
+
+static void put_be64(uint8_t *b, uint64_t v)
+{
+    put_be32(b, (uint32_t)(v >> 32));
+    put_be32(&b[4], (uint32_t)v);
+}
+
+/* One event of the reports log, byte for byte what lcm_eventlog_write_event writes (magic,
+ * event number, timestamp in us, lengths, channel, data), in one buffered write. */
+static int write_event(lcm_eventlog_t *out, int64_t *num, int64_t t_ns, const char *ch, const void *data, int len)
+{
+    uint8_t ev[512];
+    const size_t chlen = strlen(ch);
     if ((g_lcm_in != NULL) && (sil_lcm_input_publish(g_lcm_in, ch, data, len) != 0)) return -1;
-    ev.eventnum = (*num)++;
-    ev.timestamp = t_ns / 1000;
-    ev.channellen = (int32_t)strlen(ch);
-    ev.datalen = len;
-    ev.channel = (char *)ch;
-    ev.data = data;
-    return lcm_eventlog_write_event(out, &ev);
+    put_be32(ev, LOG_MAGIC);
+    put_be64(&ev[4], (uint64_t)(*num)++);
+    put_be64(&ev[12], (uint64_t)(t_ns / 1000));
+    put_be32(&ev[20], (uint32_t)chlen);
+    put_be32(&ev[24], (uint32_t)len);
+    if (LOG_HEADER_BYTES + chlen + (size_t)len <= sizeof(ev))
+    {
+        memcpy(&ev[LOG_HEADER_BYTES], ch, chlen);
+        memcpy(&ev[LOG_HEADER_BYTES + chlen], data, (size_t)len);
+        return (fwrite(ev, 1, LOG_HEADER_BYTES + chlen + (size_t)len, out->f) == LOG_HEADER_BYTES + chlen + (size_t)len) ? 0 : -1;
+    }
+    if ((fwrite(ev, 1, LOG_HEADER_BYTES, out->f) != LOG_HEADER_BYTES) || (fwrite(ch, 1, chlen, out->f) != chlen) ||
+        (fwrite(data, 1, (size_t)len, out->f) != (size_t)len))
+        return -1;
+    return 0;
 }
 
 static int publish_report(lcm_eventlog_t *out, int64_t *num, const odosil_lcm_tick_t *tick, const odo_report_t *r,
@@ -203,8 +234,7 @@ static int publish_report(lcm_eventlog_t *out, int64_t *num, const odosil_lcm_ti
 {
     odosil_lcm_odo_report_t m;
     int len;
-    void *buf;
-    int rc;
+    uint8_t buf[256];
     m.t_ns = tick->t_ns;
     m.cycle = tick->cycle;
     m.algorithm = (char *)algorithm;
@@ -224,12 +254,9 @@ static int publish_report(lcm_eventlog_t *out, int64_t *num, const odosil_lcm_ti
     m.mode = (int32_t)r->mode;
     m.status = (int32_t)r->status;
     len = odosil_lcm_odo_report_t_encoded_size(&m);
-    buf = malloc((size_t)len);
-    if (buf == NULL) return -1;
-    odosil_lcm_odo_report_t_encode(buf, 0, len, &m);
-    rc = write_event(out, num, tick->t_ns, channel, buf, len);
-    free(buf);
-    return rc;
+    if ((len <= 0) || ((size_t)len > sizeof(buf))) return -1; /* an algorithm name of > 100 characters */
+    if (odosil_lcm_odo_report_t_encode(buf, 0, len, &m) != len) return -1;
+    return write_event(out, num, tick->t_ns, channel, buf, len);
 }
 
 static int publish_tx(lcm_eventlog_t *out, int64_t *num, int64_t t_ns)
@@ -265,16 +292,14 @@ int main(int argc, char **argv)
     uint32_t tstart = 0;
     char err[512];
     int i;
-    tap_t tap;
-    FILE *tapf;
-    lcm_eventlog_t *in;
+    evin_t in;
     lcm_eventlog_t *out;
     static odo_state_t st;
     odo_output_t o;
     odo_status_t rc;
     int64_t outnum = 0;
     uint64_t ev_start;
-    int pending = 0, damaged = 0;
+    int pending = 0, damaged = 0, write_failed = 0;
     int64_t ticks = 0;
 
     for (i = 1; i < argc; i++)
@@ -329,7 +354,8 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    memset(&tap, 0, sizeof(tap));
+    memset(&in, 0, sizeof(in));
+    in.fd = -1;
     if (can_socket != NULL)
     {
         g_can_socket = sil_socketcan_open(can_socket, tstart, err, sizeof(err));
@@ -348,7 +374,6 @@ int main(int argc, char **argv)
             return 2;
         }
         in_path = in_lcm;
-        in = NULL;
         out = lcm_eventlog_create(out_path, "w");
         if (out == NULL)
         {
@@ -358,42 +383,46 @@ int main(int argc, char **argv)
     }
     else
     {
-    tap.hist = malloc(TAP_HIST);
-    if (tap.hist == NULL) return 2;
-    tap.src = (strcmp(in_path, "-") == 0) ? stdin : fopen(in_path, "rb");
-    if (tap.src == NULL)
-    {
-        fprintf(stderr, "odosil-fw-runner: %s: cannot open input\n", in_path);
-        return 2;
-    }
-    if (record_path != NULL)
-    {
-        tap.record = fopen(record_path, "wb");
-        if (tap.record == NULL)
+        in.fd = (strcmp(in_path, "-") == 0) ? STDIN_FILENO : open(in_path, O_RDONLY | O_CLOEXEC);
+        if (in.fd < 0)
         {
-            fprintf(stderr, "odosil-fw-runner: %s: cannot open record file\n", record_path);
+            fprintf(stderr, "odosil-fw-runner: %s: cannot open input\n", in_path);
+            return 2;
+        }
+        in.cap = IN_CHUNK;
+        in.buf = malloc(in.cap);
+        if (in.buf == NULL)
+        {
+            if (in.fd != STDIN_FILENO) (void)close(in.fd);
+            return 2;
+        }
+        if (record_path != NULL)
+        {
+            in.record = fopen(record_path, "wb");
+            if (in.record == NULL)
+            {
+                fprintf(stderr, "odosil-fw-runner: %s: cannot open record file\n", record_path);
+                if (in.fd != STDIN_FILENO) (void)close(in.fd);
+                free(in.buf);
+                return 2;
+            }
+        }
+        out = lcm_eventlog_create(out_path, "w");
+        if (out == NULL)
+        {
+            fprintf(stderr, "odosil-fw-runner: %s: cannot open output\n", out_path);
+            if (in.fd != STDIN_FILENO) (void)close(in.fd);
+            if (in.record != NULL) (void)fclose(in.record);
+            free(in.buf);
             return 2;
         }
     }
-    {
-        cookie_io_functions_t io = {tap_read, NULL, tap_seek, tap_close};
-        tapf = fopencookie(&tap, "rb", io);
-    }
-    /* liblcm's reader on our counting stream (the log object's stream is public) */
-    in = lcm_eventlog_create("/dev/null", "r");
-    out = lcm_eventlog_create(out_path, "w");
-    if ((tapf == NULL) || (in == NULL) || (out == NULL))
-    {
-        fprintf(stderr, "odosil-fw-runner: %s: cannot open output\n", out_path);
-        return 2;
-    }
-    fclose(in->f);
-    in->f = tapf;
-    }
+    (void)setvbuf(out->f, NULL, _IOFBF, (size_t)1 << 20);
 
     for (;;)
     {
-        lcm_eventlog_event_t *ev;
+        lcm_eventlog_event_t *ev = NULL;
+        ev_view_t v;
         int bad = 0;
         if (g_lcm_in != NULL)
         {
@@ -405,19 +434,26 @@ int main(int argc, char **argv)
                 damaged = 1;
                 break;
             }
+            if (ev == NULL) break;
+            v.channel = ev->channel;
+            v.channellen = strlen(ev->channel);
+            v.data = (const uint8_t *)ev->data;
+            v.datalen = ev->datalen;
         }
-        else ev = lcm_eventlog_read_next_event(in);
-        if (g_can_socket != NULL) (void)sil_socketcan_poll(g_can_socket);
-        if ((ev == NULL) || tap.damaged)
+        else
         {
-            if (ev != NULL) lcm_eventlog_free_event(ev);
-            if (tap.damaged || (tap.hdr_n != 0U)) damaged = 1;
-            break;
+            const int got = evin_next(&in, &v);
+            if (got <= 0)
+            {
+                if (got < 0) damaged = 1;
+                break;
+            }
         }
-        if (strcmp(ev->channel, "ODOSIL_TICK") == 0)
+        if (g_can_socket != NULL) (void)sil_socketcan_poll(g_can_socket);
+        if (ev_is(&v, "ODOSIL_TICK"))
         {
             odosil_lcm_tick_t tick;
-            if (odosil_lcm_tick_t_decode(ev->data, 0, ev->datalen, &tick) < 0) bad = 1;
+            if (odosil_lcm_tick_t_decode(v.data, 0, v.datalen, &tick) < 0) bad = 1;
             else
             {
                 odo_sil_set_timer_us(timer_of(tstart, tick.t_ns));
@@ -439,11 +475,11 @@ int main(int argc, char **argv)
                 ticks++;
             }
         }
-        else if (strcmp(ev->channel, "ODOSIL_GIT") == 0)
+        else if (ev_is(&v, "ODOSIL_GIT"))
         {
             odosil_lcm_git_edges_t g;
-            if (!git_edges_count_ok(ev->data, ev->datalen) ||
-                (odosil_lcm_git_edges_t_decode(ev->data, 0, ev->datalen, &g) < 0)) bad = 1;
+            if (!git_edges_count_ok(v.data, v.datalen) ||
+                (odosil_lcm_git_edges_t_decode(v.data, 0, v.datalen, &g) < 0)) bad = 1;
             else
             {
                 int32_t k;
@@ -457,10 +493,10 @@ int main(int argc, char **argv)
                 pending = 1;
             }
         }
-        else if (strcmp(ev->channel, "ODOSIL_CAN0") == 0)
+        else if (ev_is(&v, "ODOSIL_CAN0"))
         {
             odosil_lcm_can_frame_t c;
-            if (odosil_lcm_can_frame_t_decode(ev->data, 0, ev->datalen, &c) < 0) bad = 1;
+            if (odosil_lcm_can_frame_t_decode(v.data, 0, v.datalen, &c) < 0) bad = 1;
             else
             {
                 odo_hal_can_frame_t f;
@@ -474,11 +510,11 @@ int main(int argc, char **argv)
                 pending = 1;
             }
         }
-        else if (strcmp(ev->channel, "ODOSIL_HEADER") == 0)
+        else if (ev_is(&v, "ODOSIL_HEADER"))
         {
             odosil_lcm_header_t h;
-            if (!header_strings_ok(ev->data, ev->datalen) ||
-                (odosil_lcm_header_t_decode(ev->data, 0, ev->datalen, &h) < 0)) bad = 1;
+            if (!header_strings_ok(v.data, v.datalen) ||
+                (odosil_lcm_header_t_decode(v.data, 0, v.datalen, &h) < 0)) bad = 1;
             else
             {
                 if (h.cycle_ns != (int64_t)params.cycle_us * 1000)
@@ -491,26 +527,34 @@ int main(int argc, char **argv)
         {
             pending = 1; /* truth, balise: part of the cycle */
         }
-        lcm_eventlog_free_event(ev);
+        if (ev != NULL) lcm_eventlog_free_event(ev);
         if (bad)
         {
             damaged = 1;
             break;
         }
     }
+    if (fflush(out->f) != 0) write_failed = 1;
     lcm_eventlog_destroy(out);
-    if (in != NULL) lcm_eventlog_destroy(in); /* closes the counting stream (tap_close) */
-    free(tap.hist);
-    tap.hist = NULL;
-    if (tap.record != NULL && fclose(tap.record) != 0) tap.record_failed = 1;
-    if ((g_lcm_in != NULL) && (sil_lcm_input_close(g_lcm_in) != 0)) tap.record_failed = 1;
+    if ((in.fd >= 0) && (in.fd != STDIN_FILENO)) (void)close(in.fd);
+    free(in.buf);
+    in.buf = NULL;
+    if ((in.record != NULL) && (fclose(in.record) != 0)) in.record_failed = 1;
+    if ((g_lcm_in != NULL) && (sil_lcm_input_close(g_lcm_in) != 0)) in.record_failed = 1;
+    g_lcm_in = NULL;
     if (g_can_socket != NULL) sil_socketcan_close(g_can_socket);
-    if (tap.record_failed)
+    g_can_socket = NULL;
+    if (write_failed)
+    {
+        fprintf(stderr, "odosil-fw-runner: %s: write failed\n", out_path);
+        return 1;
+    }
+    if (in.record_failed)
     {
         fprintf(stderr, "odosil-fw-runner: %s: record write failed\n", record_path);
         return 1;
     }
-    ev_start = tap.event_start;
+    ev_start = in.event_start;
     if (damaged)
     {
         fprintf(stderr, "odosil-fw-runner: %s: damaged event stream at byte offset %" PRIu64 "\n", in_path, ev_start);

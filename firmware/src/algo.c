@@ -1,0 +1,77 @@
+/* algo.c - pieces shared by the estimators (see algo.h). */
+#include <stddef.h>
+#include "algo.h"
+
+odo_status_t algo_check_step(bool ptrs_ok, const odo_params_t *p, uint32_t dt_us)
+{
+    odo_status_t rc = ODO_OK;
+    if ((!ptrs_ok) || (p == NULL))
+    {
+        rc = ODO_E_NULL;
+    }
+    else if ((dt_us == 0U) || (p->tacho_count != ODO_TACHO_MAX))
+    {
+        rc = ODO_E_PARAM_RANGE;
+    }
+    else
+    {
+        /* accepted */
+    }
+    return rc;
+}
+
+void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m)
+{
+    uint32_t i;
+    *all_still = true;
+    *len_m = 0.0f;
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        st[i] = axle[i].status;
+        if ((axle[i].status & ODO_SS_TACHO_STANDSTILL) == 0U)
+        {
+            *all_still = false;
+        }
+        *len_m = (axle[i].edge_length_m > *len_m) ? axle[i].edge_length_m : *len_m;
+    }
+}
+
+uint32_t algo_axle_modes(const uint32_t st[ODO_TACHO_MAX])
+{
+    uint32_t mode = 0U;
+    uint32_t i;
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        if ((st[i] & ODO_SS_TACHO_SLIP) != 0U)
+        {
+            mode |= ODO_MODE_SLIP;
+        }
+        if ((st[i] & ODO_SS_TACHO_SLIDE) != 0U)
+        {
+            mode |= ODO_MODE_SLIDE;
+        }
+        if ((st[i] & (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT)) != 0U)
+        {
+            mode |= ODO_MODE_DEGRADED;
+        }
+    }
+    return mode;
+}
+
+uint8_t algo_direction(float v_mps, uint8_t at_rest)
+{
+    uint8_t d = at_rest;
+    if (v_mps > 0.0f)
+    {
+        d = (uint8_t)ODO_DIR_TOWARDS_A;
+    }
+    else if (v_mps < 0.0f)
+    {
+        d = (uint8_t)ODO_DIR_TOWARDS_B;
+    }
+    else
+    {
+        /* at rest */
+    }
+    return d;
+}

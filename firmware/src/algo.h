@@ -1,0 +1,44 @@
+/* algo.h - pieces shared by the estimators (scmt_, ins_): argument checks, the per-step scan of
+ * the axle measurements, direction of motion, rounding of distances. Internal to the core. */
+#ifndef ODO_ALGO_H
+#define ODO_ALGO_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "odo/odo.h"
+
+/** |x| (NaN stays NaN). Cannot fail. Inline: it is on every estimator's hot path. */
+static inline float algo_absf(float x)
+{
+    return (x < 0.0f) ? -x : x;
+}
+
+/** A positive distance [m] rounded up to whole micrometres (plus one against truncation); 0 for
+    d_m <= 0 or NaN. Cannot fail. */
+static inline int64_t algo_ceil_um(float d_m)
+{
+    const float um = d_m * 1.0e6f;
+    int64_t r = 0;
+    if (um > 0.0f)
+    {
+        r = (int64_t)um + 1;
+    }
+    return r;
+}
+
+/** The common checks of an estimator step: ODO_E_NULL when !ptrs_ok, ODO_E_PARAM_RANGE for a zero
+    step or a tachometer count other than ODO_TACHO_MAX, otherwise ODO_OK. */
+odo_status_t algo_check_step(bool ptrs_ok, const odo_params_t *p, uint32_t dt_us);
+
+/** Copy each axle's status bits to st[], and tell whether every axle is at standstill and the
+    longest edge length [m]. Cannot fail (pointers are the caller's locals). */
+void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m);
+
+/** Mode bits the axles' status bits imply: ODO_MODE_SLIP, ODO_MODE_SLIDE, and ODO_MODE_DEGRADED for
+    a channel or capture fault. Cannot fail. */
+uint32_t algo_axle_modes(const uint32_t st[ODO_TACHO_MAX]);
+
+/** Direction of motion of a signed speed (odo_direction_t); `at_rest` when v is 0. */
+uint8_t algo_direction(float v_mps, uint8_t at_rest);
+
+#endif
