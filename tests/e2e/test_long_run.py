@@ -9,11 +9,14 @@ What it promises, each checked against an independent figure:
   - the safe distance interval holds the true distance at every cycle (containment 1.0),
     for every algorithm run (SUBSET-041 5.3.1.1);
   - memory stays flat: the plant's and the runner's resident set (VmRSS, sampled from
-    /proc every second) grows by less than 2 MiB between the first and the last third of
-    the simulation; the harness's too while it streams the run.
-The harness's peak while it scores the finished run (it loads the whole run's arrays) is
-recorded in docs/reliability.md; it grows with run length and is NOT flat (known).
-Takes about 130 s of CPU (2.5 min wall on an idle 2-core machine); marked slow."""
+    /proc every 0.25 s) grows by less than 2 MiB between the first and the last third of
+    the simulation; the harness's too while it streams the run;
+  - the harness's peak over its whole life (the kernel's high-water mark VmHWM, so a short
+    peak between samples counts), reading the streams, scoring, writing
+    trace.npz and the report included, is within 8 MiB of its peak on the first leg
+    alone (12.5 min of service): it reads and scores the run in chunks (trace.py,
+    scoring.py), so its memory does not grow with the run's length (issue #9).
+Takes about 140 s of CPU (2.5 min wall on an idle 2-core machine); marked slow."""
 
 from __future__ import annotations
 
@@ -35,6 +38,8 @@ CYCLE_US = 10_000
 TIMER_START_US = 1_294_967_296
 DURATION_S = 10_800
 RSS_GROWTH_LIMIT_KB = 2048
+HARNESS_PEAK_MARGIN_KB = 8 * 1024
+SAMPLE_S = 0.25
 
 
 def _children(pid: int) -> list[int]:
@@ -58,22 +63,30 @@ def _rss_kb(pid: int) -> tuple[str, int] | None:
     return fields["Name"].strip(), int(fields["VmRSS"].split()[0])
 
 
-@pytest.fixture(scope="module")
-def long_run(built, tmp_path_factory):
-    out = tmp_path_factory.mktemp("long") / "run"
-    cmd = [sys.executable, "-m", "odosil.cli", "run", str(SCENARIOS / "long-service.yaml"), "--out", str(out)]
+def _sampled_run(scenario: Path, out: Path):
+    """``odosil run`` with the resident set of it and its children sampled from /proc."""
+    cmd = [sys.executable, "-m", "odosil.cli", "run", str(scenario), "--out", str(out)]
     import resource
     cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     samples: list[tuple[float, str, int, bool]] = []  # (t, process, rss kB, children alive)
+    harness_hwm_kb = 0
     while proc.poll() is None:
+        # VmHWM is the kernel's high-water mark of the harness's resident set since its
+        # exec: a short peak between two samples still counts (only growth in the last
+        # sampling period before exit could be missed)
+        try:
+            status = Path(f"/proc/{proc.pid}/status").read_text()
+            harness_hwm_kb = max(harness_hwm_kb, int(status.split("VmHWM:")[1].split()[0]))
+        except (OSError, IndexError, ValueError):
+            pass
         kids = _children(proc.pid)
         for pid in [proc.pid] + kids:
             got = _rss_kb(pid)
             if got is not None:
                 samples.append((time.monotonic() - t0, got[0], got[1], bool(kids)))
-        time.sleep(1.0)
+        time.sleep(SAMPLE_S)
     stdout, stderr = proc.communicate()
     wall_s = time.monotonic() - t0
     cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -81,12 +94,32 @@ def long_run(built, tmp_path_factory):
     peak = {}
     for _, name, kb, _ in samples:
         peak[name] = max(peak.get(name, 0), kb)
+    peak["harness_hwm"] = harness_hwm_kb
     figures = {"wall_s": round(wall_s, 1), "cpu_s": round(cpu_s, 1), "peak_rss_kb": peak}
-    print(f"long run figures: {json.dumps(figures)}")
-    yield proc.returncode, out, samples, figures, stderr
+    print(f"{scenario.name} figures: {json.dumps(figures)}")
+    return proc.returncode, out, samples, figures, stderr
+
+
+@pytest.fixture(scope="module")
+def long_run(built, tmp_path_factory):
+    out = tmp_path_factory.mktemp("long") / "run"
+    yield _sampled_run(SCENARIOS / "long-service.yaml", out)
     # the run's logs are large (about 3 GB): do not keep them in the temporary folder
     import shutil
     shutil.rmtree(out, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def first_leg(built, tmp_path_factory):
+    """The same service cut after its first leg (5 phases, 749 s simulated)."""
+    import yaml
+    base = tmp_path_factory.mktemp("leg")
+    data = yaml.safe_load((SCENARIOS / "long-service.yaml").read_text())
+    data["name"] = "long-service-first-leg"
+    data["driver"]["phases"] = data["driver"]["phases"][:5]
+    scenario = base / "first-leg.yaml"
+    scenario.write_text(yaml.safe_dump(data, sort_keys=False))
+    return _sampled_run(scenario, base / "run")
 
 
 def _summary(samples, name_prefix, streaming_only):
@@ -159,3 +192,15 @@ def test_memory_is_flat_over_three_hours(long_run, process):
     last = max(kb for _, kb in pts[-third:])
     print(f"{process}: VmRSS first third max {first} kB, last third max {last} kB ({len(pts)} samples)")
     assert last - first < RSS_GROWTH_LIMIT_KB, f"{process} grew from {first} kB to {last} kB"
+
+
+def test_harness_peak_memory_does_not_grow_with_the_run_length(first_leg, long_run):
+    code_short, _, short_samples, short_figures, stderr = first_leg
+    assert code_short in (0, 1), stderr[-2000:]
+    _, _, samples, figures, _ = long_run
+    short_peak = short_figures["peak_rss_kb"]["harness_hwm"]
+    long_peak = figures["peak_rss_kb"]["harness_hwm"]
+    print(f"harness peak resident set (VmHWM): first leg (749 s) {short_peak} kB, "
+          f"3 h {long_peak} kB")
+    assert long_peak - short_peak < HARNESS_PEAK_MARGIN_KB, \
+        f"the harness peaked at {long_peak} kB for 3 h, {short_peak} kB for one leg"

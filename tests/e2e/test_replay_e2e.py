@@ -11,7 +11,22 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 FIELD = REPO / "tests" / "data" / "field"
 FIELD_MAPPING = REPO / "vectors" / "replay" / "field-pbl.yaml"
-STANDSTILL_DECISION_S = 0.5   # ODO_CFG_STANDSTILL_US: no edge for this long -> standstill
+
+
+def _firmware_constant(header: str, name: str) -> int:
+    """A #define of the firmware's published headers (the firmware's own statement of its
+    behaviour, read here rather than copied)."""
+    import re
+    text = (REPO / "firmware" / header).read_text()
+    m = re.search(rf"#define\s+{name}\s+(0x[0-9A-Fa-f]+|\d+)U?\b", text)
+    assert m, f"{name} not in firmware/{header}"
+    return int(m.group(1), 0)
+
+
+# no edge for this long -> the axle (and, at power-up, the train) is declared at standstill
+STANDSTILL_DECISION_S = _firmware_constant("config/odo_config.h", "ODO_CFG_STANDSTILL_US") / 1e6
+# since power-up no speed measurement yet (odo.h): the scorer leaves these cycles out
+MODE_NO_MOTION_DATA = _firmware_constant("include/odo/odo.h", "ODO_MODE_NO_MOTION_DATA")
 
 
 @pytest.fixture(scope="module")
@@ -90,23 +105,43 @@ def test_round_trip_export_replay_gives_bit_identical_firmware_outputs(direct_ru
 @pytest.mark.parametrize("name", sorted(p.name for p in FIELD.glob("*.csv")))
 def test_field_recording_at_standstill_holds_distance_and_zero_in_speed_interval(
         built, name, tmp_path):
+    """The whole recording, every cycle, both algorithms: the train stands (GNSS ground
+    speed a few mm/s). The firmware's power-up cycles (the leading run of reports with
+    ODO_MODE_NO_MOTION_DATA) are treated as the scorer treats them (no speed measurement
+    yet: not a claim of motion or of standstill, counted as initialisation time); they
+    may last no longer than the firmware's published standstill decision time
+    (ODO_CFG_STANDSTILL_US since power-up without an edge), and from the first cycle
+    after them the firmware must report standstill on every cycle."""
     from odosil.cli import main
-    from odosil.replay import read_reports
+    from odosil.replay import load_mapping, read_reports
     out = tmp_path / "out"
     assert main(["replay", str(FIELD / name), "--mapping", str(FIELD_MAPPING),
                  "--out", str(out)]) == 0
-    rep = read_reports(out / "reports.lcmlog")
-    assert rep["t_s"].size > 100
-    # the IMU reached the firmware: no IMU timeout after its first cycles
-    assert not np.any(rep["sensor_status"][20:] & ((1 << 18) | (1 << 25)))
-    assert np.max(np.abs(rep["d_est_m"] - rep["d_est_m"][0])) < 0.05
-    assert np.all((rep["v_min_mps"] <= 0.0) & (rep["v_max_mps"] >= 0.0))
-    # Standstill from the firmware's decision time on (no edge for 500 ms since
-    # power-up; before it the firmware does not claim standstill -- see docs/replay.md).
-    decided = rep["t_s"] >= STANDSTILL_DECISION_S + 0.01
-    assert np.all(rep["standstill"][decided])
+    cycle_s = load_mapping(FIELD_MAPPING).cycle_ns / 1e9
+    for algorithm in ("scmt", "ins_git"):
+        rep = read_reports(out / "reports.lcmlog", algorithm)
+        n = rep["t_s"].size
+        assert n > 100
+        # the IMU reached the firmware: no IMU timeout after its first cycles
+        assert not np.any(rep["sensor_status"][20:] & ((1 << 18) | (1 << 25)))
+        assert np.max(np.abs(rep["d_est_m"] - rep["d_est_m"][0])) < 0.05, algorithm
+        assert np.all((rep["v_min_mps"] <= 0.0) & (rep["v_max_mps"] >= 0.0)), algorithm
+        no_motion_data = (rep["mode"] & MODE_NO_MOTION_DATA) != 0
+        n_up = int(np.argmin(no_motion_data)) if not no_motion_data.all() else n
+        assert n_up < n, f"{algorithm}: no speed measurement in the whole recording"
+        if n_up:  # power-up ends by the decision time (its last cycle before it + one cycle)
+            assert rep["t_s"][n_up - 1] < STANDSTILL_DECISION_S + cycle_s, algorithm
+        assert np.all(rep["standstill"][n_up:]), (
+            f"{algorithm}: not at standstill at t = "
+            f"{rep['t_s'][n_up:][~rep['standstill'][n_up:]][:5]} s")
     info = json.loads((out / "replay.json").read_text())
     assert info["unbridged_gaps"] == []
+    cons = info["consistency"]                      # the scmt reports, as read above
+    scmt = read_reports(out / "reports.lcmlog", "scmt")
+    n_up = int(np.argmin((scmt["mode"] & MODE_NO_MOTION_DATA) != 0))
+    assert cons["power_up_cycles"] == n_up
+    assert cons["power_up_s"] == pytest.approx(n_up * cycle_s)
+    assert cons["standstill_fraction_after_power_up"] == 1.0
 
 
 def test_gap_the_firmware_cannot_bridge_exits_1_and_is_reported(built, tmp_path, capsys):

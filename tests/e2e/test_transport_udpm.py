@@ -175,9 +175,13 @@ def stop_logger(lg: subprocess.Popen, port: int) -> int:
     return drops
 
 
-def live_run(work: Path, url: str, realtime: bool) -> None:
-    """The runner and the plant over ``url`` in ``work`` (plant_input.json, firmware.params)."""
+def live_run(work: Path, url: str, realtime: bool, window: int | None = None) -> None:
+    """The runner and the plant over ``url`` in ``work`` (plant_input.json, firmware.params);
+    ``window``: the plant's --lockstep-window instead of the harness's choice."""
     plant_cmd, runner_cmd = udpm_commands(url)
+    if window is not None:
+        i = plant_cmd.index("--lockstep-window")
+        plant_cmd = plant_cmd[:i + 1] + [str(window)] + plant_cmd[i + 2:]
     if realtime:
         plant_cmd = plant_cmd + ["--realtime"]
     r = subprocess.Popen(runner_cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -249,6 +253,20 @@ def test_lcm_logger_recording_of_a_udpm_run_replays_bit_identically(tiny, tmp_pa
         (replayed / "reports.lcmlog").read_bytes()
 
 
+@pytest.mark.parametrize("window", [0, 16, 64])
+def test_strict_and_windowed_lockstep_give_the_pipes_stream_and_reports(tiny, tmp_path, window):
+    """--lockstep-window (events published beyond the acknowledgements) 0: every tick
+    acknowledged before the plant goes on; 16 and 64: one and about seven cycles ahead (8 or
+    9 events a cycle; the harness's own choice, 256 here, is used by the other live tests).
+    No feedback from the runner: the outputs are those of the pipe."""
+    base, _ = tiny
+    work = live_folder(tiny, tmp_path)
+    live_run(work, run_url(), realtime=False, window=window)
+    assert (work / "inputs.lcmlog").read_bytes() == (base / "pipe" / "inputs.lcmlog").read_bytes()
+    assert events_by_channel(work / "reports.lcmlog") == \
+        events_by_channel(base / "pipe" / "reports.lcmlog")
+
+
 def can_frames(path: Path, channel: str) -> list[tuple[int, bytes]]:
     """(id, payload) of each can_frame_t on ``channel`` of an LCM log, in order."""
     from odosil import lcmtypes
@@ -273,9 +291,11 @@ def test_can_logger_records_a_run_through_the_odosil_interface_and_cantools_deco
                        "--bus-kwargs", f"lcm_url={url}&recv_buf_size=4194304", "-f", str(asc)],
                       port)
     try:
-        # not paced: the interface's subscription has no queue limit, the kernel buffer is
-        # 4 MB, and the drop count below proves nothing was lost
-        live_run(work, url, realtime=False)
+        # paced at real time: the interface's subscription has no queue limit, but the
+        # kernel grants the 4 MB receive buffer asked for only up to net.core.rmem_max
+        # (212 992 bytes by default), and a Python logger falls behind an unpaced plant;
+        # the drop count below proves nothing was lost
+        live_run(work, url, realtime=True)
     finally:
         drops = stop_logger(lg, port)
     assert drops == 0, f"the kernel dropped {drops} datagrams for can.logger"

@@ -34,16 +34,36 @@ def test_repeat_gives_zero_padded_repetitions_that_differ_only_by_seed(
     assert len({r.spec_sha256() for r in camp.runs}) == 24
 
 
-def test_fault_campaign_covers_every_can_fault_kind_times_severities_and_adhesion():
-    from odosil.can_faults import KINDS
+def _fault(run) -> tuple[str, dict]:
+    """(kind as "<sensor>/<kind>" or "can/<kind>", the fault) of a fault campaign run."""
+    if "sensors.faults" in run.overrides:
+        f = run.overrides["sensors.faults"][0]
+        return f"{f['sensor'][:5] if f['sensor'].startswith('tacho') else f['sensor']}/{f['kind']}", f
+    f = run.overrides["sensors.can.faults"][0]
+    return f"can/{f['kind']}", f
+
+
+def test_fault_campaign_covers_every_injectable_fault_times_severities_and_adhesion():
+    from odosil.can_faults import KINDS as CAN_KINDS
+    from odosil.sensor_faults import KINDS as SENSOR_KINDS
     camp = load_campaign(REPO / "vectors" / "campaigns" / "faults.yaml")
     assert len(camp.runs) >= 200
-    faults = [r.overrides["sensors.can.faults"][0] for r in camp.runs]
-    kinds = Counter(f["kind"] for f in faults)
-    assert set(kinds) == set(KINDS)
-    for kind in KINDS:
-        runs = [r for r in camp.runs if r.overrides["sensors.can.faults"][0]["kind"] == kind]
-        assert len({r.overrides["sensors.can.faults.0.from_s"] for r in runs}) >= 3
-        assert {r.overrides["track.adhesion.0.mu"] for r in runs} == {0.08, 0.30}
-        severities = {r.id.split(".", 1)[0].rsplit("-", 1)[1] for r in runs}
-        assert severities == {"mild", "severe"}
+    expected = {f"can/{k}" for k in CAN_KINDS}
+    for sensor, kinds in SENSOR_KINDS.items():
+        expected |= {f"{sensor[:5] if sensor.startswith('tacho') else sensor}/{k}"
+                     for k in kinds}
+    by_kind: dict[str, list] = {}
+    for r in camp.runs:
+        by_kind.setdefault(_fault(r)[0], []).append(r)
+    assert set(by_kind) == expected  # every kind the plant can inject, nothing else
+    for kind, runs in by_kind.items():
+        assert len({_fault(r)[1]["from_s"] for r in runs}) >= 3, kind
+        assert {r.overrides["track.adhesion.0.mu"] for r in runs} == {0.08, 0.30}, kind
+        severities = Counter(r.id.split(".", 1)[0].rsplit("-", 1)[1] for r in runs)
+        assert set(severities) == {"mild", "severe"}, kind
+        # the two severities are different faults, not the same one named twice
+        mild = {str(_fault(r)[1]) for r in runs if "-mild." in r.id}
+        severe = {str(_fault(r)[1]) for r in runs if "-severe." in r.id}
+        assert not mild & severe, kind
+    for r in camp.runs:
+        assert r.load().algorithms == ["scmt", "ins_git"], r.id

@@ -226,3 +226,42 @@ def test_plot_decimation_keeps_a_one_cycle_spike_and_the_band_never_narrows():
         j -= j % 2
         assert ax.x[j] <= x[i] <= ax.x[j + 1]
         assert ax.lo[j] <= lo[i] and ax.hi[j] >= hi[i]
+
+
+def test_long_run_plots_from_a_selection_that_keeps_every_bins_extremes(monkeypatch):
+    # A 300000-cycle run (50 min at 10 ms), read by plot_rows in chunks: the selected
+    # rows hold, for every plotted series, the minimum and maximum of each of the bins
+    # the plots are drawn with, so a one-cycle spike of the speed error, of a wheel
+    # speed and of the distance interval survives, and the plots equal the full trace's.
+    monkeypatch.setattr(report, "_READ_CHUNK", 10_000)  # not a multiple of the bin
+    n = 300_000
+    trace, _, _ = make_run(n=n)
+    del trace["ins_git.reset_index"]
+    trace["scmt.v_est_mps"] = trace["scmt.v_est_mps"].copy()
+    trace["scmt.v_est_mps"][123_457] += 7.0
+    trace["wheel_speed_mps"] = trace["wheel_speed_mps"].copy()
+    trace["wheel_speed_mps"][200_001, 2] = -1.0
+    trace["ins_git.d_min_m"] = trace["ins_git.d_min_m"].copy()
+    trace["ins_git.d_min_m"][99_999] -= 50.0
+    rows = report.plot_rows(trace, list(ALGOS), n)
+    assert rows["t_s"].shape[0] < n // 10
+    k = report._bins(n, report.MAX_PLOT_POINTS)
+    t_sel = rows["t_s"]
+    for name, full, sel in (
+            ("speed error", trace["scmt.v_est_mps"] - trace["v_true_mps"],
+             rows["scmt.v_est_mps"] - rows["v_true_mps"]),
+            ("wheel speed 2", trace["wheel_speed_mps"][:, 2], rows["wheel_speed_mps"][:, 2]),
+            ("d_min - s", trace["ins_git.d_min_m"] - trace["s_true_m"],
+             rows["ins_git.d_min_m"] - rows["s_true_m"])):
+        b_full = np.arange(n) // k
+        b_sel = np.searchsorted(trace["t_s"], t_sel) // k
+        for agg in (np.minimum, np.maximum):
+            want = agg.reduceat(full, np.arange(0, n, k))
+            got = np.full(want.shape, np.nan)
+            for b in np.unique(b_sel):
+                got[b] = agg.reduce(sel[b_sel == b])
+            assert np.array_equal(got, want), name
+        assert b_full[-1] == b_sel[-1]
+    assert 123_457 in np.searchsorted(trace["t_s"], t_sel)
+    short, _, _ = make_run(n=300)
+    assert report.plot_rows(short, list(ALGOS), 300)["t_s"].shape[0] == 300

@@ -417,3 +417,51 @@ def test_distance_interval_is_scored_in_the_initialisation_too():
     r = scoring.score_run(tr, A, "s")
     assert r["interval"]["containment"] == pytest.approx(100 / 101)
     assert r["interval"]["pass"] is False
+
+
+# --------------------------------------------------------------- scoring in chunks
+# (issue #9: the harness reads a long run CHUNK rows at a time; the figures must be the
+# hand-computed ones whatever the chunk boundaries, including a reset, the power-up
+# cycles and a non-finite value that fall across them)
+
+
+@pytest.mark.parametrize("chunk", [1, 7, 100, 1 << 16])
+def test_chunked_scoring_gives_the_hand_computed_figures_across_chunk_boundaries(
+        monkeypatch, chunk):
+    monkeypatch.setattr(scoring, "CHUNK", chunk)
+    # balise reset at cycle 100 (see test_reset_index_5_3_1_1_...): 1 % drift from the start
+    tr = make_trace(n=200, v_mps=10.0)
+    drift = 0.1 * tr["t_s"]
+    tr[f"{A}.d_est_m"] = tr["s_true_m"] + drift
+    tr[f"{A}.d_min_m"] = tr[f"{A}.d_est_m"] - 1.0
+    tr[f"{A}.d_max_m"] = tr[f"{A}.d_est_m"] + 1.0
+    tr[f"{A}.reset_index"] = np.array([100])
+    r = scoring.score_run(tr, A, "balise")
+    assert r["distance"]["final_error_m"] == pytest.approx(0.1 * 0.99)
+    assert r["distance"]["max_abs_error_m"] == pytest.approx(0.1)
+    assert r["distance"]["max_envelope_ratio"] == pytest.approx(0.1 / 5.5)
+    assert r["duration_s"] == pytest.approx(200 * T)
+    assert r["interval"]["containment"] == 1.0
+    # 10 power-up cycles (no motion data), then 3 cycles 2 m/s (7.2 km/h) off among 300,
+    # at 180 km/h where 2 + 150·10/470 = 5.19 km/h is allowed; the interval is ±0.5 m/s
+    tr = _with_init(10, n=300)
+    for k in ("v_est_mps", "v_min_mps", "v_max_mps"):
+        tr[f"{A}.{k}"][150:153] += 2.0
+    r = scoring.score_run(tr, A, "init")
+    assert r["age"]["init_s"] == pytest.approx(10 * T)
+    assert r["speed"]["max_abs_error_kmh"] == pytest.approx(7.2)
+    assert r["speed"]["max_envelope_ratio"] == pytest.approx(7.2 / (2 + 150 * 10 / 470))
+    assert r["speed"]["time_outside_s"] == pytest.approx(3 * T)
+    assert r["speed"]["interval_containment"] == pytest.approx(287 / 290)
+    # one NaN report late in the run: its figures are not computable, the run fails
+    tr = make_trace(n=150)
+    tr[f"{A}.d_est_m"][140] = np.nan
+    r = scoring.score_run(tr, A, "nan")
+    assert r["distance"]["max_abs_error_m"] is None and r["pass"] is False
+    assert r["interval"]["max_halfwidth_ratio"] is None
+    assert r["speed"]["max_abs_error_kmh"] == 0.0  # the speed figures are untouched
+    # time going backwards across a boundary is refused
+    tr = make_trace(n=50)
+    tr["t_s"][20] = tr["t_s"][19]
+    with pytest.raises(ValueError, match="strictly increasing"):
+        scoring.score_run(tr, A, "t")

@@ -10,6 +10,10 @@ of them (or those named), prints ``name: value unit`` and writes them to a JSON 
 - ``plant.rtf.braking``: simulated seconds per wall second of ``odosil-plant`` alone (one
   process, one core) on vectors/scenarios/reference/uic-z1-velim.yaml (pneumatic brake,
   WSP, energy-based adhesion), output to /dev/null, best of 3.
+- ``plant.rtf.full3d``: simulated seconds per wall second of ``odosil-plant`` alone (one
+  process, one core) with the full 3D model on vectors/scenarios/reference/mixed-20km.yaml
+  (about 20 km, one run, not stitched), output to /dev/null; the simulated time is the
+  plant's own ``--progress`` summary. Where the time goes: plant/README-3d.md.
 - ``firmware.rtf.scmt``: simulated seconds per wall second of ``odosil-fw-runner``
   replaying the recorded stream of that scenario (reports to a scratch file), best of 3.
 """
@@ -18,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import tempfile
 import time
@@ -119,6 +124,25 @@ def _plant_rtf_braking(ctx: BenchContext) -> tuple[float, str]:
     return sim_s / wall, "sim_s/wall_s"
 
 
+@benchmark("plant.rtf.full3d",
+           "odosil-plant alone, full 3D model, on vectors/scenarios/reference/mixed-20km.yaml "
+           "(about 20 km in one run), output to /dev/null, one run")
+def _plant_rtf_full3d(ctx: BenchContext) -> tuple[float, str]:
+    folder = ctx.scratch / "mixed-20km"
+    folder.mkdir(exist_ok=True)
+    sc = load_scenario(paths.repo_root() / "vectors" / "scenarios" / "reference" / "mixed-20km.yaml")
+    (folder / "plant_input.json").write_text(plant_input_json(sc), encoding="utf-8")
+    start = time.perf_counter()
+    done = subprocess.run([str(paths.binary(paths.PLANT)), "--input", "plant_input.json", "--out",
+                           "/dev/null", "--progress"], cwd=folder, capture_output=True)
+    wall = time.perf_counter() - start
+    _check(done, "odosil-plant")
+    found = re.findall(r"([0-9.]+) s simulated", done.stderr.decode(errors="replace"))
+    if not found:
+        raise RunError("odosil-plant --progress printed no 's simulated' summary")
+    return float(found[-1]) / wall, "sim_s/wall_s"
+
+
 @benchmark("firmware.rtf.scmt",
            "odosil-fw-runner replaying the nominal scenario's recorded stream, best of 3")
 def _firmware_rtf(ctx: BenchContext) -> tuple[float, str]:
@@ -216,7 +240,7 @@ def _ram(ctx: BenchContext) -> tuple[float, str]:
 
 @benchmark("replay.frames_per_s",
            "odosil replay of a BLF of >= 1 000 000 CAN frames exported from a bench run "
-           "(read, re-time, stream, firmware), frames per wall second, best of 3")
+           "(read, re-time, stream, firmware, reports), frames per wall second, best of 3")
 def _replay_frames(ctx: BenchContext) -> tuple[float, str]:
     from .replay import bench_blf_frames_per_s
     return bench_blf_frames_per_s(ctx.scratch, REPEATS), "frames/s"

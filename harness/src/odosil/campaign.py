@@ -228,8 +228,12 @@ def load_campaign(path: str | Path) -> Campaign:
 
 # ---- execution ----------------------------------------------------------------------
 def execute_run(planned: PlannedRun, runs_dir: str, timeout_s: float | None,
-                timings: dict | None = None) -> dict:
-    """One run into runs_dir/<id> in this process; never raises, returns its record."""
+                timings: dict | None = None, keep_streams: str = "failed",
+                run_report: str = "failed", rerun: str | None = None) -> dict:
+    """One run into runs_dir/<id> in this process; never raises, returns its record.
+
+    ``keep_streams`` and ``run_report`` (``all``, ``failed``, ``none``): see
+    run.run_scenario; the record's ``kept`` says what the run folder holds."""
     out = Path(runs_dir) / planned.id
     rel = f"runs/{planned.id}"
     record: dict[str, Any] = {"id": planned.id, "scenario": planned.scenario.stem,
@@ -239,7 +243,9 @@ def execute_run(planned: PlannedRun, runs_dir: str, timeout_s: float | None,
         sc = planned.load()
         record["scenario"] = sc.name
         result = run_scenario(sc, out, timeout_s=timeout_s, label=planned.id,
-                              timings=timings)
+                              timings=timings, keep_streams=keep_streams,
+                              run_report=run_report, rerun=rerun)
+        record["kept"] = result["kept"]
         record["results"] = result["results"]
         record["versions"] = {"plant": result["meta"]["plant_version"],
                               "fw_runner": result["meta"]["fw_runner_version"]}
@@ -256,14 +262,21 @@ def default_workers() -> int:
                else (os.cpu_count() or 1))
 
 
+def rerun_command(camp: Campaign, run_id: str) -> str:
+    """The command that re-runs one run of ``camp`` alone (all its streams kept)."""
+    return f"odosil run --campaign {camp.file} --run-id {run_id} --out DIR"
+
+
 def run_spec(camp: Campaign, pr: PlannedRun, runs_dir: Path,
-             timeout_s: float | None) -> dict:
+             timeout_s: float | None, keep_streams: str = "failed",
+             run_report: str = "failed") -> dict:
     """What engines.run_task needs to run ``pr`` anywhere (plain JSON)."""
     from . import paths
     return {"id": pr.id, "scenario": str(pr.scenario), "scenario_name": pr.scenario.stem,
             "overrides": pr.overrides, "seed": pr.seed, "label": pr.label,
             "spec_sha256": pr.spec_sha256(), "runs_dir": str(runs_dir),
-            "timeout_s": timeout_s,
+            "timeout_s": timeout_s, "keep_streams": keep_streams, "run_report": run_report,
+            "rerun": rerun_command(camp, pr.id),
             "env": {"ODOSIL_BUILD_DIR": str(paths.build_dir()),
                     "ODOSIL_REPO": str(paths.repo_root())}}
 
@@ -277,7 +290,8 @@ def _campaign_json(camp: Campaign) -> dict:
 def run_campaign(camp: Campaign, out: Path, workers: int | None = None,
                  progress: TextIO | None = sys.stderr, timeout_s: float | None = None,
                  runner: Callable[..., dict] | None = None, resume: bool = False,
-                 scheduler: str | None = None, retry_errors: bool = False) -> dict:
+                 scheduler: str | None = None, retry_errors: bool = False,
+                 keep_streams: str = "failed", run_report: str = "failed") -> dict:
     """Execute a validated campaign into ``out``; returns summary.json's content.
 
     The engine is local processes (``workers``, default one per core) or the Dask
@@ -285,9 +299,17 @@ def run_campaign(camp: Campaign, out: Path, workers: int | None = None,
     replaces the engine by an in-process call (tests). Without ``resume`` the store
     starts empty; with it, runs already stored with the same definition are kept, and
     with ``retry_errors`` too, except those recorded as ``error`` (crashed, killed,
-    timed out), which run again.
+    timed out), which run again. ``keep_streams`` and ``run_report`` (``all``,
+    ``failed``, ``none``): which runs keep their streams and their own report.html
+    (default: the failed ones; the campaign report has the plots of every run).
     """
     from . import engines
+    from .run import KEEP_POLICIES
+    for what, policy in (("--keep-streams", keep_streams), ("--run-reports", run_report)):
+        if policy not in KEEP_POLICIES:
+            raise InputErrors([InputError("odosil campaign", what,
+                                          "one of " + ", ".join(KEEP_POLICIES),
+                                          repr(policy))])
 
     out = Path(out).absolute()
     check_replaceable(out, "campaign.json")
@@ -324,7 +346,8 @@ def run_campaign(camp: Campaign, out: Path, workers: int | None = None,
                     display.update(pr.id, record["status"])
             else:
                 by_id = {r.id: r for r in todo}
-                specs = [run_spec(camp, r, runs_dir, timeout_s) for r in todo]
+                specs = [run_spec(camp, r, runs_dir, timeout_s, keep_streams, run_report)
+                         for r in todo]
                 for spec, answer in engine.map(specs):
                     pr = by_id[spec["id"]]
                     record = answer["record"]

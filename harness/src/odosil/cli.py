@@ -34,7 +34,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         sc = load_scenario(args.scenario)
     result = run_scenario(sc, Path(args.out), progress=progress_stream(args.progress),
                           timeout_s=args.timeout, export_can=args.export_can,
-                          transport=args.transport)
+                          transport=args.transport, keep_streams=args.keep_streams,
+                          rerun=(f"odosil run --campaign {args.campaign} --run-id "
+                                 f"{args.run_id} --out DIR" if args.campaign is not None
+                                 else f"odosil run {args.scenario} --out DIR"))
     for r in result["results"]:
         print(f"{sc.name}.{r.get('algorithm', '?')}: {'PASS' if r.get('pass') else 'FAIL'}")
     print(f"{'PASS' if result['pass'] else 'FAIL'}: results in {args.out}")
@@ -95,7 +98,8 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     camp = load_campaign(args.campaign)
     summary = run_campaign(camp, Path(args.out), workers=args.workers, progress=sys.stderr,
                            timeout_s=args.timeout, resume=args.resume,
-                           scheduler=args.scheduler, retry_errors=args.retry_errors)
+                           scheduler=args.scheduler, retry_errors=args.retry_errors,
+                           keep_streams=args.keep_streams, run_report=args.run_reports)
     c = summary["counts"]
     print(f"{camp.name}: {c['runs']} runs, {c['passed']} passed, {c['failed']} failed, "
           f"{c['errors']} errors: results in {args.out}")
@@ -173,6 +177,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--transport", choices=("pipe", "udpm"), default="pipe",
                    help="how the plant reaches the firmware runner: pipe (default) or udpm "
                    "(two processes over LCM multicast on the loopback, in lockstep)")
+    r.add_argument("--keep-streams", choices=("all", "failed", "none"), default="all",
+                   help="keep inputs.lcmlog and reports.lcmlog in DIR: all (default), only "
+                   "if the run fails, or none (DIR/kept.json has their SHA-256)")
     r.set_defaults(func=_cmd_run)
 
     rp = sub.add_parser("replay", help="replay a recording into the firmware")
@@ -208,6 +215,13 @@ def build_parser() -> argparse.ArgumentParser:
                    "(crashed, killed, timed out)")
     c.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="run on this Dask distributed scheduler instead of local processes")
+    c.add_argument("--keep-streams", choices=("all", "failed", "none"), default="failed",
+                   help="which runs keep their streams (inputs.lcmlog, reports.lcmlog): "
+                   "all, failed (default) or none; `odosil run --campaign FILE --run-id "
+                   "ID` re-creates them")
+    c.add_argument("--run-reports", choices=("all", "failed", "none"), default="failed",
+                   help="which runs get their own report.html: all, failed (default) or "
+                   "none (DIR/report.html has the plots of every run)")
     c.set_defaults(func=_cmd_campaign)
 
     b = sub.add_parser("bench", help="measure the bench's speed")

@@ -251,7 +251,10 @@ def _run_child(spec: dict, result_fd: int, log_fd: int) -> None:
                              overrides=spec["overrides"], seed=spec["seed"],
                              label=spec["label"])
         timings: dict[str, float] = {}
-        record = execute_run(planned, spec["runs_dir"], None, timings=timings)
+        record = execute_run(planned, spec["runs_dir"], None, timings=timings,
+                             keep_streams=spec.get("keep_streams", "failed"),
+                             run_report=spec.get("run_report", "failed"),
+                             rerun=spec.get("rerun"))
         data = json.dumps({"record": record, "pipeline_s": timings.get("pipeline_s")})
         with os.fdopen(result_fd, "w", encoding="utf-8") as fh:
             fh.write(data)

@@ -19,6 +19,16 @@ import numpy as np
 KMH_PER_MPS = 3.6
 BRAKING_END_KMH = 5.0
 STANDSTILL_MPS = 1e-3
+CHUNK = 65536  # rows scanned at a time: the memory used does not grow with the run's length
+
+
+def _first(column: np.ndarray, start: int, test) -> int | None:
+    """Index of the first row >= start where ``test(rows)`` holds, scanning in chunks."""
+    for lo in range(start, len(column), CHUNK):
+        hit = np.flatnonzero(test(column[lo:lo + CHUNK]))
+        if hit.size:
+            return lo + int(hit[0])
+    return None
 
 
 def plant_figures(trace: dict[str, np.ndarray]) -> dict:
@@ -31,14 +41,14 @@ def plant_figures(trace: dict[str, np.ndarray]) -> dict:
     n_ws = wheel.shape[1]
     out: dict = {"n_wheelsets": int(n_ws), "braking_end_kmh": BRAKING_END_KMH,
                  "sliding_kmh": "v - omega*r", "braking": None}
-    applied = np.flatnonzero(demand > 0.0)
-    if applied.size == 0:
+    first_applied = _first(demand, 0, lambda x: x > 0.0)
+    if first_applied is None:
         return out
-    a = int(applied[0])
-    below = np.flatnonzero(np.abs(v[a:]) <= BRAKING_END_KMH / KMH_PER_MPS)
-    e = a + int(below[0]) if below.size else len(v)
+    a = first_applied
+    below = _first(v, a, lambda x: np.abs(x) <= BRAKING_END_KMH / KMH_PER_MPS)
+    e = below if below is not None else len(v)
     sliding = (v[a:e, None] - wheel[a:e, :]) * KMH_PER_MPS
-    stop = np.flatnonzero(np.abs(v[a:]) <= STANDSTILL_MPS)
+    stop_at = _first(v, a, lambda x: np.abs(x) <= STANDSTILL_MPS)
     braking = {
         "application_t_s": float(t[a]),
         "v_application_kmh": float(v[a] * KMH_PER_MPS),
@@ -49,9 +59,9 @@ def plant_figures(trace: dict[str, np.ndarray]) -> dict:
                        "sliding_std_kmh": float(np.std(sliding[:, i])) if e > a else None,
                        "sliding_max_kmh": float(np.max(sliding[:, i])) if e > a else None}
                       for i in range(n_ws)],
-        "stopped": bool(stop.size),
-        "stopping_distance_m": float(s[a + int(stop[0])] - s[a]) if stop.size else None,
-        "stopping_time_s": float(t[a + int(stop[0])] - t[a]) if stop.size else None,
+        "stopped": stop_at is not None,
+        "stopping_distance_m": float(s[stop_at] - s[a]) if stop_at is not None else None,
+        "stopping_time_s": float(t[stop_at] - t[a]) if stop_at is not None else None,
     }
     out["braking"] = braking
     return out

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import os
 import shutil
 import struct
 import subprocess
@@ -848,8 +849,13 @@ def read_reports(path: Path, algorithm: str = "scmt") -> dict[str, np.ndarray]:
     from .recordings.lcm_logs import index_events
     from .trace import REPORT_FLOAT_FIELDS, REPORT_INT_FIELDS
 
+    import mmap
+
     t = lcmtypes.types()
-    ev = index_events(Path(path).read_bytes())
+    with open(path, "rb") as fh:    # mapped, not copied (a long replay's reports: 100s of MB)
+        size = os.fstat(fh.fileno()).st_size
+        buf = mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) if size else b""
+    ev = index_events(buf)
     if ev.problems:
         raise RunError(f"{path}: {ev.problems[0].where}: {ev.problems[0].detail}")
     idx = ev.of(lcmtypes.report_channel(algorithm))
@@ -887,8 +893,14 @@ def unbridged_gaps(gaps: list[dict], rep: dict[str, np.ndarray]) -> list[dict]:
 
 
 def consistency(rep: dict[str, np.ndarray], cycle_s: float) -> dict:
-    """Sensor health, standstill periods and interval growth of one algorithm's reports."""
+    """Sensor health, standstill periods and interval growth of one algorithm's reports.
+
+    The power-up cycles (the leading run of reports with ODO_MODE_NO_MOTION_DATA: no speed
+    measurement since power-up, the firmware claims neither motion nor standstill) are
+    counted as the scorer counts them (``age.init_s``, odosil.scoring) and the standstill
+    fraction is also given for the cycles after them."""
     from . import report as _  # noqa: F401  (matplotlib set-up is report's)
+    from .scoring import MODE_NO_MOTION_DATA
 
     n = rep["t_s"].size
     ss = rep["sensor_status"]
@@ -908,10 +920,18 @@ def consistency(rep: dict[str, np.ndarray], cycle_s: float) -> dict:
                 "cycles": int(j - i + 1)} for i, j in zip(first, last)]
     width = rep["d_max_m"] - rep["d_min_m"]
     dur = float(rep["t_s"][-1] - rep["t_s"][0]) if n > 1 else 0.0
+    mode = rep.get("mode")
+    power_up = (np.cumprod((mode.astype(np.int64) & MODE_NO_MOTION_DATA) != 0).astype(bool)
+                if mode is not None else np.zeros(n, dtype=bool))
+    n_up = int(np.count_nonzero(power_up))
     return {
         "cycles": n,
         "sensor_status_fraction": bits,
+        "power_up_cycles": n_up,
+        "power_up_s": n_up * cycle_s,
         "standstill_fraction": float(np.count_nonzero(st)) / n if n else None,
+        "standstill_fraction_after_power_up": float(np.count_nonzero(st[n_up:])) / (n - n_up)
+        if n > n_up else None,
         "standstill_periods": periods,
         "distance_moved_m": float(rep["d_est_m"][-1] - rep["d_est_m"][0]) if n else None,
         "max_abs_distance_m": float(np.max(np.abs(rep["d_est_m"]))) if n else None,

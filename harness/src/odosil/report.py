@@ -193,6 +193,66 @@ def _band(ax, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, **kw) -> None:
     ax.fill_between(x, lo, hi, **kw)
 
 
+# Above this many cycles the run report plots from plot_rows' selection of rows.
+REDUCE_ABOVE = 8 * MAX_PLOT_POINTS
+_READ_CHUNK = 1 << 16
+
+
+def plot_rows(trace: dict, algos: list[str], n: int) -> dict:
+    """The trace the run report's plots need, read in chunks: for a long run, only the
+    rows that are the first, the last or the minimum or maximum, within a bin of
+    ``_bins(n, MAX_PLOT_POINTS)`` consecutive cycles, of any plotted series (x, wheel
+    speeds, true speed, and per algorithm its speed and distance estimate, bounds and
+    errors). Every plotted line and band keeps each bin's extremes, so a one-cycle spike
+    still shows and no band narrows; the memory used does not grow with the run's length.
+    A short run, or one with interval resets (their indices refer to the full trace), is
+    returned whole."""
+    keys = ["t_s", "path_true_m", "s_true_m", "v_true_mps"]
+    if "wheel_speed_mps" in trace:
+        keys.append("wheel_speed_mps")
+    for a in algos:
+        keys += [f"{a}.{k}" for k in ("v_est_mps", "v_min_mps", "v_max_mps", "d_est_m",
+                                      "d_min_m", "d_max_m")]
+    keys = [k for k in keys if k in trace]
+    extra = {k: trace[k] for k in ("tacho_wheelset",) if k in trace}
+    if n <= REDUCE_ABOVE or any(f"{a}.reset_index" in trace for a in algos):
+        return {**{k: np.asarray(trace[k]) for k in keys}, **extra}
+    k = _bins(n, MAX_PLOT_POINTS)
+    step = k * max(1, _READ_CHUNK // k)  # chunks of whole bins
+    picked: dict[str, list[np.ndarray]] = {key: [] for key in keys}
+    for i0 in range(0, n, step):
+        rows = {key: np.asarray(trace[key][i0:i0 + step]) for key in keys}
+        m = rows["t_s"].shape[0]
+        series = [rows[key] for key in ("path_true_m", "v_true_mps") if key in rows]
+        if "wheel_speed_mps" in rows:
+            ws = rows["wheel_speed_mps"].reshape(m, -1)
+            series += [ws[:, j] for j in range(ws.shape[1])]
+        for a in algos:
+            v_true, s_true = rows["v_true_mps"], rows["s_true_m"]
+            for key in ("v_est_mps", "v_min_mps", "v_max_mps"):
+                if f"{a}.{key}" in rows:
+                    series += [rows[f"{a}.{key}"], rows[f"{a}.{key}"] - v_true]
+            for key in ("d_est_m", "d_min_m", "d_max_m"):
+                if f"{a}.{key}" in rows:
+                    series.append(rows[f"{a}.{key}"] - s_true)
+        bins = -(-m // k)
+        pad = bins * k - m
+        local = [np.array([0, m - 1])] if i0 == 0 or i0 + m == n else []
+        with np.errstate(invalid="ignore"):
+            for y in series:
+                y = np.asarray(y, dtype=float)
+                r = np.concatenate((y, np.full(pad, np.nan))).reshape(bins, k)
+                nan = np.isnan(r)
+                start = np.arange(bins) * k
+                local.append(start + np.argmin(np.where(nan, np.inf, r), axis=1))
+                local.append(start + np.argmax(np.where(nan, -np.inf, r), axis=1))
+        sel = np.unique(np.concatenate(local))
+        sel = sel[sel < m]
+        for key in keys:
+            picked[key].append(rows[key][sel])
+    return {**{key: np.concatenate(v) for key, v in picked.items()}, **extra}
+
+
 def _draw_speed(fig: Figure, trace: dict, algos: list[str]) -> None:
     ax = fig.add_subplot()
     x = np.asarray(trace["path_true_m"], dtype=float) / 1000.0
@@ -331,6 +391,8 @@ def write_run_report(path: str | os.PathLike, scenario: str, results: list[dict]
     """
     algos = [r["algorithm"] for r in results]
     overall = bool(results) and all(r.get("pass") is True for r in results)
+    n = len(trace["t_s"]) if "t_s" in trace else 0
+    trace = plot_rows(trace, algos, n)
     body = [
         f"<h1>odosil run report: {_e(scenario)} {_verdict(overall)}</h1>",
         '<p class="small">Accuracy figures against UNISIG SUBSET-041 §5.3 '
@@ -338,7 +400,6 @@ def write_run_report(path: str | os.PathLike, scenario: str, results: list[dict]
         "travelled since the start of the run.</p>",
         "<h2>Plots</h2>",
     ]
-    n = len(np.asarray(trace.get("t_s", [])))
     if n:
         body.append(_img(_plot(_draw_speed, trace, algos, fixed=True), "speed against distance",
                          "(a) Speed against distance: true speed, wheel speed of each "
@@ -425,8 +486,19 @@ def _run_sort_key(run: dict) -> tuple:
 
 
 def _run_link(run: dict) -> str:
+    """The run's own report.html, or, where the campaign did not write it (a passed run
+    under ``--run-reports failed``), its result.json; with what the folder kept."""
     rid = str(run.get("id"))
-    return f'<a href="runs/{_e(quote(rid))}/report.html">{_e(rid)}</a>'
+    kept = run.get("kept") or {}
+    page = "report.html" if kept.get("report_html", True) else "result.json"
+    link = f'<a href="runs/{_e(quote(rid))}/{page}">{_e(rid)}</a>'
+    if kept:
+        streams = kept.get("streams") or {}
+        what = ("streams kept" if streams and all(v.get("kept") for v in streams.values())
+                else "streams removed (re-run by id re-creates them)" if streams
+                else "no streams")
+        link += f'<br><span class="small">{_e(what)}</span>'
+    return link
 
 
 def _error_html(message: Any) -> str:

@@ -8,10 +8,13 @@ joined by a pipe::
 
 and writes, into DIR: scenario.yaml (the file as given), scenario.resolved.json (every
 default and the vehicle preset filled in), plant_input.json, firmware.params,
-inputs.lcmlog, reports.lcmlog, trace.npz, plant.json (braking figures), result.json, report.html, junit.xml and
-logs/ (each process's stderr). Everything is written into a hidden sibling folder that
-is renamed to DIR only once complete, so DIR is never half-written and an existing DIR
-is replaced only by a complete run.
+inputs.lcmlog, reports.lcmlog, trace.npz, plant.json (braking figures), result.json,
+report.html, junit.xml, kept.json (what was kept: ``--keep-streams all|failed|none`` may
+remove the two streams, a campaign may leave out report.html; the SHA-256 of every
+stream is kept so that the re-run that re-creates them can be checked) and logs/ (each
+process's stderr). Everything is written into a hidden sibling folder that is renamed
+to DIR only once complete, so DIR is never half-written and an existing DIR is replaced
+only by a complete run.
 """
 
 from __future__ import annotations
@@ -278,15 +281,25 @@ def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
 def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
                  timeout_s: float | None = None, label: str | None = None,
                  timings: dict | None = None, export_can: str | None = None,
-                 transport: str = "pipe") -> dict:
+                 transport: str = "pipe", keep_streams: str = "all",
+                 run_report: str = "all", rerun: str | None = None) -> dict:
     """Run, score and report one scenario into ``out``; returns result.json's content.
 
     ``timings``, if given, receives ``pipeline_s``: the wall time of plant | runner (for
     the campaign store and ``odosil bench campaign``; never written into the results).
+
+    ``keep_streams`` (``all``, ``failed``, ``none``): whether the streams (inputs.lcmlog,
+    reports.lcmlog) stay in ``out`` always, only when the run fails, or never;
+    ``run_report`` likewise for report.html. What was kept, with the size and SHA-256 of
+    every stream (kept or not) and ``rerun`` (the command that re-creates them), is
+    written to ``out/kept.json`` and returned as result["kept"] (not in result.json,
+    which stays the same whatever the policy).
     """
     from . import junit, report, scoring  # written alongside; imported when a run needs them
 
     out = Path(out).absolute()
+    _policy_keeps(keep_streams, False, "keep_streams")  # bad input before anything runs
+    _policy_keeps(run_report, False, "run_report")
     check_replaceable(out, "result.json")
     paths.binary(paths.PLANT)
     paths.binary(paths.FW_RUNNER)
@@ -307,8 +320,9 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
                          max_s=sc.data["max_duration_s"], timeout_s=timeout_s)
         if timings is not None:
             timings["pipeline_s"] = time.monotonic() - started
+        spill = tmp / ".columns"
         trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", sc.algorithms,
-                           sc.tacho_wheelsets, expect_cycle_ns=sc.cycle_ns)
+                           sc.tacho_wheelsets, expect_cycle_ns=sc.cycle_ns, spill_dir=spill)
         write_npz(tmp / "trace.npz", trace)
         write_json(tmp / "plant.json", plant_figures(trace))
         results = [jsonable(scoring.score_run(trace, algo, sc.name)) for algo in sc.algorithms]
@@ -328,18 +342,65 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
         result = {"scenario": sc.name, "pass": all(bool(r.get("pass")) for r in results),
                   "results": results, "meta": meta}
         write_json(tmp / "result.json", result)
-        report.write_run_report(tmp / "report.html", sc.name, results, trace, meta)
+        failed = not result["pass"]
+        with_report = _policy_keeps(run_report, failed, "run_report")
+        if with_report:
+            report.write_run_report(tmp / "report.html", sc.name, results, trace, meta)
+        del trace
+        shutil.rmtree(spill, ignore_errors=True)
         junit.write_junit(tmp / "junit.xml", sc.name, [
             {"name": f"{sc.name}.{r.get('algorithm', algo)}", "classname": sc.name,
              "result": r} for algo, r in zip(sc.algorithms, results)])
         if export_can:
             from .export import export_run  # DIR/export/: the run as a CAN log (replay)
             export_run(tmp, export_can)
+        kept = keep_outputs(tmp, keep_streams, failed, with_report,
+                            rerun or f"odosil run {sc.file} --out DIR")
         commit_dir(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    return result
+    return {**result, "kept": kept}
+
+
+KEEP_POLICIES = ("all", "failed", "none")
+STREAMS = ("inputs.lcmlog", "reports.lcmlog")
+
+
+def _policy_keeps(policy: str, failed: bool, what: str) -> bool:
+    if policy not in KEEP_POLICIES:
+        raise InputErrors([InputError("odosil", what, "one of " + ", ".join(KEEP_POLICIES),
+                                      repr(policy))])
+    return policy == "all" or (policy == "failed" and failed)
+
+
+def _sha256(path: Path) -> str:
+    import hashlib
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def keep_outputs(folder: Path, keep_streams: str, failed: bool, with_report: bool,
+                 rerun: str) -> dict:
+    """Apply the keep-streams policy in a finished run's ``folder``: removes the streams
+    it does not keep and writes kept.json (what is there, the size and SHA-256 of each
+    stream, kept or not, so a re-run can be checked against them)."""
+    keep = _policy_keeps(keep_streams, failed, "keep_streams")
+    streams = {}
+    for name in STREAMS:
+        path = folder / name
+        if not path.is_file():
+            continue
+        streams[name] = {"kept": keep, "bytes": path.stat().st_size, "sha256": _sha256(path)}
+        if not keep:
+            path.unlink()
+    kept = {"keep_streams": keep_streams, "run_failed": failed,
+            "report_html": with_report, "streams": streams, "rerun": rerun}
+    write_json(folder / "kept.json", kept)
+    return kept
 
 
 def exit_code(result: dict) -> int:

@@ -315,6 +315,53 @@ def _initialisation_cycles(trace: dict[str, np.ndarray], algorithm: str, n: int)
     return np.cumprod(flagged).astype(bool)  # only the leading run counts
 
 
+# Rows scored at once: score_run's memory does not grow with the run's length (a trace
+# of memory-mapped or lazily read columns is read CHUNK rows at a time). A run of at most
+# CHUNK cycles is scored in one piece.
+CHUNK = 1 << 16
+
+
+def _check_column(trace: dict[str, Any], key: str, n: int | None) -> int:
+    """The length of column ``key`` (one value per cycle), without reading it."""
+    if key not in trace:
+        raise ValueError(f"trace: missing key {key!r}")
+    a = trace[key]
+    shape = getattr(a, "shape", None)
+    if shape is None:
+        shape = np.shape(np.asarray(a, dtype=float))
+    if len(shape) != 1:
+        raise ValueError(f"trace[{key!r}]: expected one value per cycle, got shape {tuple(shape)}")
+    if n is not None and shape[0] != n:
+        raise ValueError(f"trace[{key!r}]: expected {n} values (one per cycle), got {shape[0]}")
+    return int(shape[0])
+
+
+def _rows(trace: dict[str, Any], key: str, i0: int, i1: int) -> np.ndarray:
+    a = trace[key]
+    if isinstance(a, (list, tuple)):
+        a = np.asarray(a, dtype=float)
+    return np.asarray(a[i0:i1], dtype=float)
+
+
+class _Max:
+    """Streaming ``_finite_max``: None when empty or when any value is not finite."""
+
+    def __init__(self) -> None:
+        self.count, self.bad, self.value = 0, False, -math.inf
+
+    def add(self, x: np.ndarray) -> None:
+        if x.size == 0:
+            return
+        self.count += x.size
+        if not np.all(np.isfinite(x)):
+            self.bad = True
+        elif not self.bad:
+            self.value = max(self.value, float(np.max(x)))
+
+    def result(self) -> float | None:
+        return None if self.count == 0 or self.bad else self.value
+
+
 def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> dict:
     """Score one algorithm of one run against SUBSET-041 §5.3.
 
@@ -323,76 +370,155 @@ def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> di
     ``v_true_mps`` and, for ``algorithm``, ``ALGO.d_est_m``, ``ALGO.d_min_m``,
     ``ALGO.d_max_m``, ``ALGO.v_est_mps``, ``ALGO.v_min_mps``, ``ALGO.v_max_mps``,
     ``ALGO.age_s`` and optionally ``ALGO.reset_index`` (see ``distance_since_reset``).
+    The columns may be arrays, memory maps or anything sliced by rows: they are read
+    CHUNK rows at a time.
 
     Returns the result.json record (architecture.md), JSON-safe: a figure that cannot
     be computed is None and fails. Raises ValueError naming the key for a missing key,
     a length mismatch, a time base that is not finite and strictly increasing, or bad
     reset indices.
     """
-    t = _array(trace, "t_s", None)
-    n = t.size
-    if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
-        raise ValueError("trace['t_s']: expected finite, strictly increasing times")
-    path = _array(trace, "path_true_m", n)
-    v_true = _array(trace, "v_true_mps", n)
     p = f"{algorithm}."
-    v_est = _array(trace, p + "v_est_mps", n)
-    v_min = _array(trace, p + "v_min_mps", n)
-    v_max = _array(trace, p + "v_max_mps", n)
-    age = _array(trace, p + "age_s", n)
-    init = _initialisation_cycles(trace, algorithm, n)
-    rel = distance_since_reset(trace, algorithm)
-    if rel["s"].size != n:
+    n = _check_column(trace, "t_s", None)
+    for key in ("path_true_m", "v_true_mps", p + "v_est_mps", p + "v_min_mps",
+                p + "v_max_mps", p + "age_s"):
+        _check_column(trace, key, n)
+    mode = trace.get(p + "mode")
+    if mode is not None and np.shape(mode) != (n,):
+        raise ValueError(f"trace['{algorithm}.mode']: expected {n} values (one per cycle), "
+                         f"got shape {np.shape(mode)}")
+    n_s = _check_column(trace, "s_true_m", None)
+    for key in ("path_true_m", p + "d_est_m", p + "d_min_m", p + "d_max_m"):
+        _check_column(trace, key, n_s)
+    if n_s != n:
         raise ValueError(f"trace['s_true_m']: expected {n} values (one per cycle), "
-                         f"got {rel['s'].size}")
-    dt = cycle_durations(t)
+                         f"got {n_s}")
+    resets = reset_indices(trace, algorithm, n)
 
-    with np.errstate(invalid="ignore", divide="ignore"):
-        # Speed, §5.3.1.2
-        e_v_kmh = (v_est - v_true) * KMH_PER_MPS
-        allowed_v = allowed_speed_error_kmh(np.abs(v_true) * KMH_PER_MPS)
-        ratio_v = np.abs(e_v_kmh) / allowed_v
-        outside_v = ~(ratio_v <= 1.0) & ~init  # not computable counts as outside
-        v_contained = (v_min <= v_true) & (v_true <= v_max)
-        scored_v = ~init
+    speed_err, speed_ratio, dist_err, dist_ratio, hw_ratio, age_max = (
+        _Max(), _Max(), _Max(), _Max(), _Max(), _Max())
+    time_outside = duration = init_s = 0.0
+    scored_count = v_in = d_in = 0
+    final_error = None
+    last_path = 0.0
+    still_init = True
+    prev_t: float | None = None
+    first_dt: float | None = None
+    off = (0.0, 0.0, 0.0)  # s_true, d_est, path at the last reset before the chunk
+    for i0 in range(0, n, CHUNK):
+        i1 = min(n, i0 + CHUNK)
+        t = _rows(trace, "t_s", i0, i1)
+        steps = np.diff(t) if prev_t is None else np.diff(np.concatenate(([prev_t], t)))
+        if not np.all(np.isfinite(t)) or np.any(steps <= 0):
+            raise ValueError("trace['t_s']: expected finite, strictly increasing times")
+        if prev_t is None:
+            if steps.size == 0 and n > 1:  # a first chunk of one row: the second's step
+                second = _rows(trace, "t_s", 1, 2)
+                steps_1 = second - t
+                first_dt = float(steps_1[0])
+            else:
+                first_dt = float(steps[0]) if steps.size else 0.0
+            dt = np.concatenate(([first_dt], steps)) if n > 1 else np.zeros(t.size)
+        else:
+            dt = steps
+        prev_t = float(t[-1])
 
-        # Distance, §5.3.1.1
-        e_d = rel["d_est"] - rel["d_true"]
-        allowed_d = allowed_distance_error_m(rel["s"])
-        ratio_d = np.abs(e_d) / allowed_d
-        d_contained = (rel["d_min"] <= rel["d_true"]) & (rel["d_true"] <= rel["d_max"])
-        halfwidth = np.maximum(rel["d_max"] - rel["d_est"], rel["d_est"] - rel["d_min"])
-        ratio_hw = halfwidth / allowed_d
+        path = _rows(trace, "path_true_m", i0, i1)
+        v_true = _rows(trace, "v_true_mps", i0, i1)
+        v_est = _rows(trace, p + "v_est_mps", i0, i1)
+        v_min = _rows(trace, p + "v_min_mps", i0, i1)
+        v_max = _rows(trace, p + "v_max_mps", i0, i1)
+        age = _rows(trace, p + "age_s", i0, i1)
+        s_true = _rows(trace, "s_true_m", i0, i1)
+        d_est = _rows(trace, p + "d_est_m", i0, i1)
+        d_min = _rows(trace, p + "d_min_m", i0, i1)
+        d_max = _rows(trace, p + "d_max_m", i0, i1)
+
+        if mode is None or not still_init:
+            init = np.zeros(t.size, dtype=bool)
+        else:
+            flagged = (np.asarray(mode[i0:i1]).astype(np.int64) & MODE_NO_MOTION_DATA) != 0
+            init = np.cumprod(flagged).astype(bool)  # only the leading run counts
+        if init.size:
+            still_init = still_init and bool(init[-1])
+
+        # distances since the last reset (see distance_since_reset)
+        if resets.size:
+            pos = np.searchsorted(resets, np.arange(i0, i1), side="right") - 1
+            ref = np.where(pos >= 0, resets[np.clip(pos, 0, None)], -1)
+            here = ref >= i0
+            r = np.clip(ref - i0, 0, None)
+            o_true = np.where(here, s_true[r], np.where(ref >= 0, off[0], 0.0))
+            o_est = np.where(here, d_est[r], np.where(ref >= 0, off[1], 0.0))
+            o_path = np.where(here, path[r], np.where(ref >= 0, off[2], 0.0))
+            if ref[-1] >= 0:
+                off = (float(o_true[-1]), float(o_est[-1]), float(o_path[-1]))
+            rel_s, d_true = path - o_path, s_true - o_true
+            rel_est, rel_min, rel_max = d_est - o_est, d_min - o_est, d_max - o_est
+        else:
+            rel_s, d_true, rel_est, rel_min, rel_max = path, s_true, d_est, d_min, d_max
+
+        with np.errstate(invalid="ignore", divide="ignore"):
+            # Speed, §5.3.1.2
+            e_v_kmh = (v_est - v_true) * KMH_PER_MPS
+            allowed_v = allowed_speed_error_kmh(np.abs(v_true) * KMH_PER_MPS)
+            ratio_v = np.abs(e_v_kmh) / allowed_v
+            outside_v = ~(ratio_v <= 1.0) & ~init  # not computable counts as outside
+            v_contained = (v_min <= v_true) & (v_true <= v_max)
+            scored_v = ~init
+
+            # Distance, §5.3.1.1
+            e_d = rel_est - d_true
+            allowed_d = allowed_distance_error_m(rel_s)
+            ratio_d = np.abs(e_d) / allowed_d
+            d_contained = (rel_min <= d_true) & (d_true <= rel_max)
+            halfwidth = np.maximum(rel_max - rel_est, rel_est - rel_min)
+            ratio_hw = halfwidth / allowed_d
+
+        speed_err.add(np.abs(e_v_kmh[scored_v]))
+        speed_ratio.add(ratio_v[scored_v])
+        time_outside += float(np.sum(dt[outside_v]))
+        scored_count += int(np.count_nonzero(scored_v))
+        v_in += int(np.count_nonzero(v_contained[scored_v]))
+        dist_err.add(np.abs(e_d))
+        dist_ratio.add(ratio_d)
+        d_in += int(np.count_nonzero(d_contained))
+        hw_ratio.add(ratio_hw)
+        init_s += float(np.sum(dt[init]))
+        age_max.add(age[~init])
+        duration += float(np.sum(dt))
+        final_error = _finite(e_d[-1])
+        last_path = float(path[-1])
 
     speed = {
-        "max_abs_error_kmh": _finite_max(np.abs(e_v_kmh[scored_v])),
-        "max_envelope_ratio": _finite_max(ratio_v[scored_v]),
-        "time_outside_s": float(np.sum(dt[outside_v])),
-        "interval_containment": _fraction(v_contained[scored_v]),
+        "max_abs_error_kmh": speed_err.result(),
+        "max_envelope_ratio": speed_ratio.result(),
+        "time_outside_s": time_outside,
+        "interval_containment": v_in / scored_count if scored_count else None,
     }
     speed["pass"] = passes("speed.max_envelope_ratio", speed["max_envelope_ratio"])
 
     distance = {
-        "max_abs_error_m": _finite_max(np.abs(e_d)),
-        "max_envelope_ratio": _finite_max(ratio_d),
-        "final_error_m": _finite(e_d[-1]) if n else None,
+        "max_abs_error_m": dist_err.result(),
+        "max_envelope_ratio": dist_ratio.result(),
+        "final_error_m": final_error if n else None,
         "pass": False,
     }
     distance["pass"] = passes("distance.max_envelope_ratio", distance["max_envelope_ratio"])
 
     interval = {
-        "containment": _fraction(d_contained),
-        "max_halfwidth_ratio": _finite_max(ratio_hw),
+        "containment": d_in / n if n else None,
+        "max_halfwidth_ratio": hw_ratio.result(),
     }
     interval["pass"] = (passes("interval.containment", interval["containment"])
                         and passes("interval.max_halfwidth_ratio",
                                    interval["max_halfwidth_ratio"]))
 
-    init_s = float(np.sum(dt[init]))
-    max_age = _finite_max(age[~init])
+    max_age = age_max.result()
     if max_age is not None and init_s > max_age:
         max_age = init_s
-    age_section = {"max_age_s": max_age if (n and not init.all()) else (init_s or None),
+    all_init = n > 0 and still_init and mode is not None
+    age_section = {"max_age_s": max_age if (n and not all_init) else (init_s or None),
                    "init_s": init_s}
     age_section["pass"] = passes("age.max_age_s", age_section["max_age_s"])
 
@@ -402,8 +528,8 @@ def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> di
         "scenario": scenario,
         "algorithm": algorithm,
         "pass": overall,
-        "duration_s": float(np.sum(dt)),
-        "distance_m": _finite(path[-1]) if n else 0.0,
+        "duration_s": duration,
+        "distance_m": last_path if n else 0.0,
         "speed": speed,
         "distance": distance,
         "interval": interval,

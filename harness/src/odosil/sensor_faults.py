@@ -79,6 +79,30 @@ SENSOR_FAULT = Field("map", "one sensor fault, by time (from_s/until_s) or by po
 FAULTS = Field("list", "injected sensor faults (docs/interfaces.md, \"Sensor faults\")", [],
                item=SENSOR_FAULT)
 
+# Per surface: (quality 0..15, dropout probability per frame, relative bias of the reading).
+# Assumptions of the bench, not measured: ballast scatters well (full quality, no dropout,
+# no bias); smooth slab, standing water and snow return weak, specular echoes at the beam's
+# oblique incidence (lower quality, dropouts, under-reading). The plant's defaults are the
+# same (plant/src/radar.cpp, default_radar_surface_properties).
+RADAR_SURFACE_DEFAULTS = {
+    "ballast": (15, 0.0, 0.0),
+    "slab": (7, 0.10, -0.005),
+    "water": (3, 0.50, -0.02),
+    "snow": (5, 0.20, -0.01),
+}
+
+
+def _radar_surface(name: str, quality: int, dropout: float, bias: float) -> Field:
+    return Field("map", f"radar figures over {name} (assumption)", {}, fields={
+        "quality": Field("int", "RADAR_SPEED_Quality of a valid frame (15 best)", quality,
+                         minimum=0, maximum=15),
+        "dropout_probability": Field("float", "probability per frame of no valid echo",
+                                     dropout, minimum=0, maximum=1),
+        "bias_fraction": Field("float", "relative reading error (-0.02: reads 2 % low)", bias,
+                               minimum=-0.5, maximum=0.5),
+    })
+
+
 RADAR = Field("map", "Doppler radar on the carbody (absent: none fitted)", ABSENT, fields={
     "rate_hz": Field("float", "frame rate", 25.0, minimum=20, maximum=50),
     "beam_angle_rad": Field("float", "nominal beam angle to the ground", 0.785398163397,
@@ -93,6 +117,11 @@ RADAR = Field("map", "Doppler radar on the carbody (absent: none fitted)", ABSEN
     "min_speed_mps": Field("float", "below this speed no valid output", 0.5, minimum=0,
                            maximum=10),
     "latency_s": Field("float", "measurement to frame ready", 0.005, minimum=0, maximum=1),
+    "surfaces": Field("map", "what the radar gets from each surface of track.radar_surface; "
+                      "defaults are bench assumptions (class-typical orders of magnitude), "
+                      "not measured figures", {}, fields={
+                          name: _radar_surface(name, *fig)
+                          for name, fig in RADAR_SURFACE_DEFAULTS.items()}),
 })
 BTM = Field("map", "balise transmission module (reads track.balises)", {}, fields={
     "latency_s": Field("float", "detection to BTM_BALISE frame ready", 0.0, minimum=0, maximum=1),
@@ -214,6 +243,7 @@ def plant_sensors(sensors: dict, max_s: float, length_m: float) -> dict[str, Any
     out: dict[str, Any] = {}
     if sensors.get("radar") is not None:
         out["radar"] = dict(sensors["radar"])
+        out["radar"]["surfaces"] = {k: dict(v) for k, v in sensors["radar"]["surfaces"].items()}
     if sensors.get("gnss") is not None:
         out["gnss"] = dict(sensors["gnss"])
     if sensors.get("btm") and sensors["btm"].get("latency_s", 0.0) != 0.0:

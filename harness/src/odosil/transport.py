@@ -11,6 +11,12 @@ free at the start of the run (bind to port 0), so parallel runs and tests on one
 not hear each other; ttl=0 keeps every datagram on the host. The runner's record is the
 same bytes the plant writes to a pipe, so everything downstream (trace, scores) is
 shared with the pipe path.
+
+Flow control: the runner's URL asks for a receive buffer of RUNNER_RECV_BUF bytes (the
+kernel grants at most net.core.rmem_max), and the plant may run ahead of the runner's
+acknowledgements by as many events as that buffer holds with a wide margin
+(``--lockstep-window``, :func:`lockstep_window`); a datagram lost anyway stops the run
+with an error (the lockstep's event counts), it never passes silently.
 """
 
 from __future__ import annotations
@@ -26,6 +32,12 @@ from .run import check_exits, start_pair
 
 MULTICAST_GROUP = "239.255.76.67"
 PROBE_TIMEOUT_S = 2.0
+RUNNER_RECV_BUF = 4 * 1024 * 1024  # bytes asked for the runner's receive socket
+# Kernel memory one datagram of the stream takes in a receive queue, counted generously
+# (a loopback skb of a 700-byte tachometer batch takes about 2.3 kB), with room for the
+# runner's own messages that come back to its socket: the window is a quarter of the
+# buffer in these units.
+DATAGRAM_BYTES = 4096
 PIPE_FALLBACK = ("use the default pipe transport instead (odosil run without --transport, "
                  "or --transport pipe)")
 
@@ -67,10 +79,28 @@ def check_multicast(url: str) -> None:
             f"{PIPE_FALLBACK}")
 
 
+def runner_recv_buf() -> int:
+    """The receive buffer the runner gets: RUNNER_RECV_BUF, or less where the host's
+    net.core.rmem_max is smaller (the kernel's default of 212992 bytes if unreadable)."""
+    try:
+        rmem_max = int(Path("/proc/sys/net/core/rmem_max").read_text().strip())
+    except (OSError, ValueError):
+        rmem_max = 212992
+    return max(1, min(RUNNER_RECV_BUF, rmem_max))
+
+
+def lockstep_window(recv_buf: int) -> int:
+    """Events the plant may publish beyond the runner's acknowledgements (at least 0)."""
+    return max(0, recv_buf // DATAGRAM_BYTES // 4)
+
+
 def udpm_commands(url: str) -> tuple[list[str], list[str]]:
-    plant_cmd = [str(paths.binary(paths.PLANT)), "--input", "plant_input.json", "--lcm", url]
+    buf = runner_recv_buf()
+    plant_cmd = [str(paths.binary(paths.PLANT)), "--input", "plant_input.json", "--lcm", url,
+                 "--lockstep-window", str(lockstep_window(buf))]
     runner_cmd = [str(paths.binary(paths.FW_RUNNER)), "--params", "firmware.params",
-                  "--in-lcm", url, "--out", "reports.lcmlog", "--record", "inputs.lcmlog"]
+                  "--in-lcm", f"{url}&recv_buf_size={buf}", "--out", "reports.lcmlog",
+                  "--record", "inputs.lcmlog"]
     return plant_cmd, runner_cmd
 
 

@@ -65,39 +65,54 @@ class _Words:
         return np.sort(np.concatenate(hits)) if hits else np.zeros(0, dtype=np.int64)
 
 
+_HEADER_FIELDS = np.dtype([("sync", ">u4"), ("evnum", ">i8"), ("utime", ">i8"),
+                           ("chlen", ">u4"), ("dlen", ">u4")])      # the 28-byte header
+
+
+def _gather(a: np.ndarray, at: np.ndarray, width: int) -> np.ndarray:
+    """Bytes ``at[i] .. at[i] + width - 1`` of ``a`` as an (n, width) array: one gather of
+    rows of a sliding-window view (every ``at[i] + width`` must be <= ``a.size``)."""
+    if at.size == 0 or width == 0:
+        return np.zeros((at.size, width), dtype=np.uint8)
+    win = np.lib.stride_tricks.as_strided(a, (a.size - width + 1, width), (1, 1),
+                                          writeable=False)
+    return win[at]
+
+
 class Events:
     """Every event of an LCM log: byte offset, event number, channel, data span.
 
     Channel names are matched on demand (:meth:`of`); :attr:`names` and
     :attr:`channel` (index into names per event) are worked out when first used."""
 
-    def __init__(self, buf: bytes, pos, evnum, chlen, data_at, size, problems, words):
-        self.buf, self.pos, self.evnum, self.chlen = buf, pos, evnum, chlen
+    def __init__(self, buf: bytes, pos, chlen, data_at, size, problems, words):
+        self.buf, self.pos, self.chlen = buf, pos, chlen
         self.data_at, self.size, self.problems, self._words = data_at, size, problems, words
         self._of: dict[str, np.ndarray] = {}
         self._names: list[str] | None = None
+        self._evnum: np.ndarray | None = None
+
+    @property
+    def evnum(self) -> np.ndarray:
+        """Event numbers (read when first asked for: the replay does not need them)."""
+        if self._evnum is None:
+            a = np.frombuffer(self.buf, dtype=np.uint8)
+            self._evnum = _gather(a, self.pos, 28).view(_HEADER_FIELDS).ravel()["evnum"] \
+                .astype(np.int64)
+        return self._evnum
 
     def __len__(self) -> int:
         return int(self.pos.size)
 
     def of(self, channel: str) -> np.ndarray:
-        """Indices of the events on ``channel`` (compared word by word)."""
+        """Indices of the events on ``channel`` (names of that length compared whole)."""
         if channel not in self._of:
-            name = channel.encode()
-            sel = np.flatnonzero(self.chlen == len(name))
+            name = np.frombuffer(channel.encode(), dtype=np.uint8)
+            sel = np.flatnonzero(self.chlen == name.size)
             if sel.size:
-                word = self._words.base(self.pos[sel] + 28)
-                padded = name + bytes(-len(name) % 4)
-                for j in range(len(padded) // 4):
-                    got = word(4 * j)
-                    want = int.from_bytes(padded[4 * j:4 * j + 4], "big")
-                    tail = 4 * (j + 1) - len(name)
-                    if tail > 0:
-                        got &= ~((1 << (8 * tail)) - 1)
-                    sel = sel[got == want]
-                    if not sel.size:
-                        break
-                    word = self._words.base(self.pos[sel] + 28)
+                got = _gather(np.frombuffer(self.buf, dtype=np.uint8), self.pos[sel] + 28,
+                              name.size)
+                sel = sel[np.all(got == name, axis=1)]
             self._of[channel] = sel
         return self._of[channel]
 
@@ -150,8 +165,8 @@ def index_events(buf: bytes) -> Events:
     w = _Words(buf)
     c = w.find(SYNC)
     c = c[c + 28 <= a.size]
-    word = w.base(c)
-    chlen, dlen = word(20), word(24)
+    hdr = _gather(a, c, 28).view(_HEADER_FIELDS).ravel()
+    chlen, dlen = hdr["chlen"].astype(np.int64), hdr["dlen"].astype(np.int64)
     nxt = c + 28 + chlen + dlen
     # Fast: every sync word starts an event and each event ends where the next begins.
     if c.size and c[0] == 0 and np.all(nxt[:-1] == c[1:]) and nxt[-1] == a.size and \
@@ -193,9 +208,7 @@ def index_events(buf: bytes) -> Events:
         chosen = np.asarray(chosen_l, dtype=np.int64)
     if chosen.size != c.size:
         c, chlen, dlen = c[chosen], chlen[chosen], dlen[chosen]
-        word = w.base(c)
-    evnum = (word(4) << 32) | word(8)
-    return Events(buf, c, evnum, chlen, c + 28 + chlen, dlen, problems, w)
+    return Events(buf, c, chlen, c + 28 + chlen, dlen, problems, w)
 
 
 # ---- odosil event streams as recordings ----------------------------------------------
