@@ -95,7 +95,7 @@ void spring(Body& a, const double pa[3], Body& b, const double pb[3], const doub
 
 }  // namespace
 
-// track_geometry_params() moved to track.cpp (track helper).
+// track_geometry_params() is in track.cpp.
 
 // ---------------------------------------------------------------------------------------
 // Wheel-rail contact
@@ -357,7 +357,7 @@ void Vehicle3dModel::evaluate(const double* y, const DriverCommand& cmd, double*
       body[1 + j].qd[k] = y[kBogie0 + kStatesPerBogie * j + 6 + k];
     }
   double wz_dy[kWheelsets], wroll_dy[kWheelsets];
-  // --- Track irregularities (track helper; track.hpp RailIrregularity): imposed rail
+  // --- Track irregularities (track.hpp RailIrregularity): imposed rail
   // displacements at each wheelset's station. The contact sees the wheelset relative to the
   // displaced rails: lateral y - (alignment - gauge/2) (a gauge deviation moves the right
   // rail only; its change of the contact geometry itself is neglected), height + vertical
@@ -473,7 +473,7 @@ void Vehicle3dModel::evaluate(const double* y, const DriverCommand& cmd, double*
     const double v_w = v + w.qd[0];
     const double ext_z = w.Q[2] + m_w * (sw.g[2] - sw.a[2]);
     const double ext_mx = w.Q[3];
-    // y_rel, vy_rel: relative to the irregular rails (track helper, see above).
+    // y_rel, vy_rel: relative to the irregular rails (see above).
     WheelsetContactState cs_ = contact_->solve(y_rel[i], w.q[5], vy_rel[i], w.qd[5], v_w, y[index(i, kOmega)],
                                                sw.kappa, zone, ext_z, ext_mx);
     if (held) {  // latched: static, no creep forces

@@ -26,13 +26,18 @@ def _spec(tmp_path: Path, run_id: str, scenario: Path, timeout_s):
     return run_spec(camp, camp.runs[0], tmp_path / "runs", timeout_s)
 
 
-def _groups_of(pid_prefix_cmd: str) -> set[int]:
+def _groups_of(pid_prefix_cmd: str, under: Path | None = None) -> set[int]:
+    """Pids of the processes whose program ends with ``pid_prefix_cmd`` (and, with
+    ``under``, whose working directory is inside that folder: other runs on the host,
+    e.g. a campaign of the user's, are not this test's)."""
     out = set()
     for d in Path("/proc").iterdir():
         if d.name.isdigit():
             try:
                 cmd = (d / "cmdline").read_bytes().split(b"\0")[0].decode()
                 if cmd.endswith(pid_prefix_cmd):
+                    if under is not None and not Path(os.readlink(d / "cwd")).is_relative_to(under):
+                        continue
                     out.add(int(d.name))
             except OSError:
                 pass
@@ -46,14 +51,14 @@ def test_a_timed_out_run_loses_its_whole_group_and_the_worker_runs_the_next(buil
     hang["driver"] = {"initial_speed_kmh": 160,
                       "phases": [{"mode": "cruise", "until": {"time_s": 90000}}]}
     (tmp_path / "hang.yaml").write_text(yaml.safe_dump(hang))
-    plants_before = _groups_of("odosil-plant")
+    plants_before = _groups_of("odosil-plant", tmp_path)
     started = time.monotonic()
     answer = engines.run_task(_spec(tmp_path, "hang", tmp_path / "hang.yaml", 3.0))
     assert time.monotonic() - started < 30
     assert answer["record"]["status"] == "error"
     assert "exceeded its timeout of 3 s" in answer["record"]["error"]
     time.sleep(0.5)
-    assert _groups_of("odosil-plant") - plants_before == set()  # the plant died with it
+    assert _groups_of("odosil-plant", tmp_path) - plants_before == set()  # the plant died with it
     assert not list((tmp_path / "runs").glob(".hang.partial-*"))
     ok = engines.run_task(_spec(tmp_path, "ok", SHORT, 120.0))  # the same warm worker
     assert ok["record"]["status"] in ("passed", "failed"), ok["record"]["error"]

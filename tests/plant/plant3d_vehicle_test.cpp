@@ -315,7 +315,7 @@ TEST(Plant3dVehicle, SteadyCurveRigidVehicleLateralSpecificForceIsVsquaredOverRM
 // A free wheelset (no suspension) on straight track with a small lateral offset: its
 // kinematic oscillation has Klingel's wavelength L = 2 pi sqrt(r0 e / lambda_eq).
 // NOT MET (disabled): measured 9.73 m against Klingel's 6.17 m (1:40, lambda_eq(1 mm)).
-// Diagnosis (model helper): the oscillation is not of constant amplitude, it decays fast
+// Diagnosis: the oscillation is not of constant amplitude, it decays fast
 // (1 mm start: peaks 0.32, 0.19, 0.13 mm in cycles 1-3), so lambda_eq at the initial 1 mm
 // is the wrong reference. Cycle by cycle against Klingel at that cycle's peak amplitude:
 // cycles 2 and 3 give 11.10 / 11.06 m and 11.17 / 11.13 m (+0.4 %, +0.3 %), but cycle 1

@@ -2,7 +2,7 @@
 # clothoid transitions, run at 200 km/h on the full 3D model. Non-compensated lateral
 # acceleration of a rigid vehicle in the curve: a_nc = V^2/R - g h/s
 # = 55.556^2/1800 - 9.80665 * 0.150/1.5 = 0.734 m/s^2; the carbody rolls outward on its
-# suspension, so the accelerometer reads more (tests/e2e/test_scenario_track_curve.py).
+# suspension, so the accelerometer reads more (tests/harness/test_scenario_track_curve_e2e.py, tests/e2e/test_sensor_imu_curve.py).
 name: ref-curve-1800
 seed: 3
 max_duration_s: 120
