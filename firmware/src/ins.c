@@ -36,6 +36,13 @@
 
 #define INS_F_BAD (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT)
 #define INS_ROLL_MAX_RAD 0.15f /* steepest cant (180 mm on 1.5 m) with margin [rad] */
+/* Wheel scale random walk once a balise has been passed [1/sqrt(s)]: creep. A motored axle
+   over-reads by ~0.5 % in traction and by less at cruise (more on a rising gradient), changing
+   within ~100 s of tractive effort; a balise pair calibrates the scales to a few 1e-4, so with
+   scale_rw_per_rts alone the filter took the creep of the next traction for distance it knew
+   (long-service with balises every 5 km: containment 0.095). Before any balise the diameter
+   tolerance covers the creep, and a walk would only let the unobserved scales drift. */
+#define INS_CREEP_RW_PER_RTS 3.0e-4f
 
 const ins_params_t ins_default_params = {
     0.01f,   /* accel_noise_mps2_rthz */
@@ -300,8 +307,11 @@ static void ins_propagate_cov(ins_state_t *s, float dt, float q_v, float f_tg, b
     s->P[INS_V][INS_V] += q_v * dt;
     s->P[INS_B][INS_B] += (q->accel_bias_rw_mps3_rthz * q->accel_bias_rw_mps3_rthz) * dt;
     s->P[INS_TH][INS_TH] += (q->pitch_rw_rad_rts * q->pitch_rw_rad_rts) * dt;
-    s->P[INS_K0][INS_K0] += (q->scale_rw_per_rts * q->scale_rw_per_rts) * dt;
-    s->P[INS_K1][INS_K1] += (q->scale_rw_per_rts * q->scale_rw_per_rts) * dt;
+    {
+        const float rw = s->have_ref ? INS_CREEP_RW_PER_RTS : q->scale_rw_per_rts;
+        s->P[INS_K0][INS_K0] += (rw * rw) * dt;
+        s->P[INS_K1][INS_K1] += (rw * rw) * dt;
+    }
     s->P[INS_BG][INS_BG] += (q->gyro_bias_rw_rps_rts * q->gyro_bias_rw_rps_rts) * dt;
     s->P[INS_KR][INS_KR] += (q->radar_scale_rw_per_rts * q->radar_scale_rw_per_rts) * dt;
 }

@@ -1,5 +1,6 @@
 """Long run (issue #9): 3 hours of simulated service (vectors/scenarios/long-service.yaml:
-12 legs of start, run-up, cruise, coast, brake to a stop and dwell, CAN faults in windows)
+12 legs of start, run-up, cruise, coast, brake to a stop and dwell, two reversals (roll-backs
+on rising gradients), a balise group every 5 km, CAN faults in windows)
 on the longitudinal plant, with the firmware's 32-bit microsecond timer wrapping twice.
 
 What it promises, each checked against an independent figure:
@@ -135,6 +136,25 @@ def test_long_service_completes_within_ci_budget(long_run):
     # CPU time of the whole process tree (plant, runner, harness): the wall time depends on
     # the machine's load (2.5 min alone, 14 min with 12 runnable processes on 2 cores)
     assert figures["cpu_s"] < 300, f"the long run took {figures['cpu_s']} s of CPU (CI budget 300 s)"
+
+
+def test_service_has_stops_reversals_and_balise_passages(long_run):
+    """The service the issue asks for: stops and starts, reversals (two roll-backs on rising
+    gradients) and balises (a group every 5 km): counted from the ground truth."""
+    import yaml
+    _, out, *_ = long_run
+    with np.load(out / "trace.npz") as tr:
+        v = tr["v_true_mps"]
+        s = tr["s_true_m"]
+    rolling_back = v < -0.05
+    episodes = int(np.count_nonzero(rolling_back[1:] & ~rolling_back[:-1]))
+    assert episodes == 2, f"{episodes} reversals, expected 2"
+    still = np.abs(v) < 1e-3
+    stops = int(np.count_nonzero(still[1:] & ~still[:-1]))
+    assert stops >= 14, f"{stops} stops"  # 12 legs and the 2 stops after rolling back
+    data = yaml.safe_load((SCENARIOS / "long-service.yaml").read_text())
+    passed = [b for b in data["track"]["balises"] if b["position_m"] <= float(np.max(s))]
+    assert len(passed) >= 40, f"{len(passed)} balise groups passed"
 
 
 def test_reports_every_cycle_and_timestamps_step_by_the_cycle_mod_2_32(long_run):

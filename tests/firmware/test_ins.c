@@ -505,6 +505,52 @@ static void test_ins_interval_holds_without_imu_frames_through_a_slowly_building
     assert_true(r.speed_contained);
 }
 
+/* firmware.md, outputs: the true distance lies inside [d_min, d_max] in every cycle. Wheels
+   creep in traction (a motored axle rolls about 0.5 % faster than the train, less at cruise,
+   more again on a rising gradient): a wheel scale error that comes and goes with the
+   tractive effort. A balise pair calibrates the scales to a few 1e-4 and must not leave the
+   filter sure that they stay there (long-service with balises every 5 km: the interval
+   missed from the second traction on, containment 0.095). */
+static void test_ins_interval_holds_through_traction_creep_after_a_balise_pair(void **s)
+{
+    static rig_t r;
+    static const double CREEP[2] = {1.005, 1.005};
+    static const double CRUISE[2] = {1.0005, 1.0005};
+    int k;
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.balise_pos[0] = 1500.0;
+    r.balise_pos[1] = 4500.0;
+    r.n_balise = 2;
+    for (k = 0; k < 200; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (k = 0; k < 8000; k++) /* traction to 20 m/s (800 m) */
+    {
+        rig_cycle(&r, 0.25, CREEP);
+    }
+    while (r.next_balise < 2) /* cruise over the balise pair */
+    {
+        rig_cycle(&r, 0.0, CRUISE);
+    }
+    for (k = 0; k < 500; k++)
+    {
+        rig_cycle(&r, 0.0, CRUISE);
+    }
+    assert_int_equal(st.ins.balises, 2U);
+    assert_true(r.contained);
+    for (k = 0; k < 6000; k++) /* traction again, 20 to 35 m/s (1650 m) */
+    {
+        rig_cycle(&r, 0.25, CREEP);
+    }
+    for (k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, 0.0, CRUISE);
+    }
+    assert_true(r.contained);
+}
+
 /* A tachometer that stops giving edges while the other axle rolls at 20 m/s: after
    ODO_CFG_TACHO_DEAD_US (3 s) it is a channel fault on both channels (dead), in both reports,
    not only "not credible"; before that it is only not credible; the estimate goes on with the
@@ -618,6 +664,7 @@ int main(void)
         cmocka_unit_test(test_ins_radar_over_a_poor_surface_is_not_used),
         cmocka_unit_test(test_ins_speed_interval_holds_through_a_sustained_slide_of_both_axles),
         cmocka_unit_test(test_ins_interval_holds_without_imu_frames_through_a_slowly_building_slide),
+        cmocka_unit_test(test_ins_interval_holds_through_traction_creep_after_a_balise_pair),
         cmocka_unit_test(test_dead_tachometer_is_reported_as_a_channel_fault),
         cmocka_unit_test(test_ins_init_and_step_reject_null_and_bad_parameters),
         cmocka_unit_test(test_ins_covariance_stays_symmetric_with_positive_diagonal),
