@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import os
 from pathlib import Path
 
 import pytest
@@ -43,3 +44,16 @@ def write_scenario(tmp_path: Path):
         path.write_text(text, encoding="utf-8")
         return path
     return write
+
+
+@pytest.fixture(scope="module")
+def runner():
+    """Path of the built odosil-fw-runner (a failure under ODOSIL_REQUIRE_BUILD=1, else a skip)."""
+    from odosil import paths
+    from odosil.errors import NotBuiltError
+    try:
+        return str(paths.binary(paths.FW_RUNNER))
+    except NotBuiltError as exc:
+        if os.environ.get("ODOSIL_REQUIRE_BUILD") == "1":
+            pytest.fail(f"ODOSIL_REQUIRE_BUILD=1 but the runner is not built: {exc}")
+        pytest.skip(f"runner not built: {exc}")

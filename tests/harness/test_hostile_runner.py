@@ -6,7 +6,6 @@ a crash, a leak or an allocation from the lie - regression tests of the fuzz_run
 
 from __future__ import annotations
 
-import os
 import struct
 import subprocess
 
@@ -16,18 +15,6 @@ GOOD_PARAMS = {"cycle_us": "10000", "tacho_count": "2", "tacho.0.wheel_diameter_
                "tacho.0.pulses_per_rev": "100", "tacho.1.wheel_diameter_m": "0.92",
                "tacho.1.pulses_per_rev": "100", "wheel_diameter_tolerance": "0.01",
                "imu.present": "1", "port.timer_start_us": "0"}
-
-
-@pytest.fixture(scope="module")
-def runner():
-    from odosil import paths
-    from odosil.errors import NotBuiltError
-    try:
-        return str(paths.binary(paths.FW_RUNNER))
-    except NotBuiltError as exc:
-        if os.environ.get("ODOSIL_REQUIRE_BUILD") == "1":
-            pytest.fail(f"ODOSIL_REQUIRE_BUILD=1 but the runner is not built: {exc}")
-        pytest.skip(f"runner not built: {exc}")
 
 
 def _params(tmp_path, **changes):

@@ -12,7 +12,6 @@ Checked against the stream's own definition, not against the runner's output:
 
 from __future__ import annotations
 
-import os
 import re
 import struct
 import subprocess
@@ -24,18 +23,6 @@ PARAMS = {"cycle_us": "10000", "tacho_count": "2", "tacho.0.wheel_diameter_m": "
           "tacho.1.pulses_per_rev": "100", "wheel_diameter_tolerance": "0.01",
           "imu.present": "1", "port.timer_start_us": "0"}
 SYNC = 0xEDA1DA01
-
-
-@pytest.fixture(scope="module")
-def runner():
-    from odosil import paths
-    from odosil.errors import NotBuiltError
-    try:
-        return str(paths.binary(paths.FW_RUNNER))
-    except NotBuiltError as exc:
-        if os.environ.get("ODOSIL_REQUIRE_BUILD") == "1":
-            pytest.fail(f"ODOSIL_REQUIRE_BUILD=1 but the runner is not built: {exc}")
-        pytest.skip(f"runner not built: {exc}")
 
 
 @pytest.fixture()
