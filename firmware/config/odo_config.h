@@ -24,6 +24,9 @@
 #define ODO_CFG_CREEP_REL            0.015f /**< creep allowance of a credible (adhering) axle, relative */
 #define ODO_CFG_ACC_UNC_IMU_MPS2     0.35f  /**< accelerometer uncertainty in dead reckoning (gradient change, bias) */
 #define ODO_CFG_ACC_UNC_NOIMU_MPS2   1.2f   /**< acceleration uncertainty without accelerometer */
+#define ODO_CFG_ACC_OFFSET_MAX_MPS2  0.9f   /**< largest accelerometer offset before it is calibrated: gravity on
+                                                 the steepest gradient (40 permille: 0.39) and the turn-on bias
+                                                 of the fitted IMU class (0.5) [m/s^2] */
 #define ODO_CFG_OFFSET_WINDOW_S      8.0f   /**< accelerometer offset calibration window: both axles credible and agreeing throughout [s] */
 #define ODO_CFG_RECOVER_STEPS        20U    /**< credible steps before an axle is re-adopted */
 #define ODO_CFG_STILL_STEPS          100U   /**< standstill-looking steps before dead reckoning ends at rest */

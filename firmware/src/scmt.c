@@ -105,10 +105,15 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
     if (m->accel_valid)
     {
         bool impl = (algo_absf(m->a_mps2) > ODO_CFG_ADHESION_ACCEL_MPS2);
-        if (in->imu_ok && s->offset_valid)
+        if (in->imu_ok)
         {
-            const float a_imu = in->accel_x_mps2 - s->a_offset;
-            if (algo_absf(m->a_mps2 - a_imu) > (ODO_CFG_IMU_GATE_MPS2 + s->offset_unc))
+            /* before its offset is calibrated, the accelerometer still bounds the train's
+               acceleration within its largest offset (gravity on the steepest gradient and the
+               bias of the fitted class): both powered axles spinning up together at 2.6 m/s^2
+               on a train starting at 0.05 m/s^2 were taken as the speed, 0.1 m/s above it */
+            const float a_imu = in->accel_x_mps2 - (s->offset_valid ? s->a_offset : 0.0f);
+            const float unc = s->offset_valid ? s->offset_unc : ODO_CFG_ACC_OFFSET_MAX_MPS2;
+            if (algo_absf(m->a_mps2 - a_imu) > (ODO_CFG_IMU_GATE_MPS2 + unc))
             {
                 impl = true;
             }
@@ -398,22 +403,28 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     s->v_est += a_used * dt;
     s->v_min += lo_rate * dt;
     s->v_max += hi_rate * dt;
-    /* a train carried by dead reckoning after a slide does not reverse (it brakes to rest) */
-    if (s->dr_sign > 0)
+    /* The bounds are kinematic (every acceleration within [lo_rate, hi_rate]) and hold in
+       either direction: a train that comes to rest during dead reckoning may start the other
+       way at once (the driver's direction handle, a roll-back on a gradient). They are not
+       clamped to the sign dead reckoning began with (that clamp assumed "a train carried by
+       dead reckoning after a slide brakes to rest, it does not reverse": a forward start after
+       a roll-back was 0.0145 m/s outside [-2.6, 0]). Without an accelerometer a_used is the
+       last wheel acceleration, a braking one at a slide: the estimate, not the bounds, stops
+       at rest rather than run on backwards. */
+    if (!in->imu_ok)
     {
-        s->v_est = scmt_maxf(s->v_est, 0.0f);
-        s->v_min = scmt_maxf(s->v_min, 0.0f);
-        s->v_max = scmt_maxf(s->v_max, 0.0f);
-    }
-    else if (s->dr_sign < 0)
-    {
-        s->v_est = scmt_minf(s->v_est, 0.0f);
-        s->v_min = scmt_minf(s->v_min, 0.0f);
-        s->v_max = scmt_minf(s->v_max, 0.0f);
-    }
-    else
-    {
-        /* direction unknown: both signs stay possible */
+        if (s->dr_sign > 0)
+        {
+            s->v_est = scmt_maxf(s->v_est, 0.0f);
+        }
+        else if (s->dr_sign < 0)
+        {
+            s->v_est = scmt_minf(s->v_est, 0.0f);
+        }
+        else
+        {
+            /* direction unknown */
+        }
     }
     s->a_est = a_used;
     d_est = 0.5f * (v0 + s->v_est) * dt;

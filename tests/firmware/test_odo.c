@@ -204,6 +204,87 @@ static void test_adhering_motions_stay_inside_both_intervals_of_both_algorithms(
     }
 }
 
+/* A train that comes to rest and starts the other way (the driver's direction handle, shunting,
+   push-pull) or rolls back through rest on a gradient: every acceleration within the adhesion
+   bound, either sign, starting at rest or moving either way; phases of 2 s that either hold the
+   train at rest once braking has stopped it, or pass through rest. Without an IMU (SCMT's dead
+   reckoning and INS/GIT's unaided bound carry the train through the slides the reversals look
+   like). Issue #15: SCMT's dead reckoning clamped its interval to the sign it began with (seed 3,
+   cycle 400: 0.0145 m/s outside [-2.6, 0]). */
+static void test_motions_that_stop_and_start_the_other_way_stay_inside_both_intervals(void **s)
+{
+    const double len = 0.0036128315516282622;
+    (void)s;
+    for (uint32_t seed = 1U; seed <= 12U; seed++)
+    {
+        odo_params_t p;
+        odo_output_t o;
+        wheel_t w[2] = {{len, 0}, {len, 0}};
+        uint32_t x = seed * 7919U;
+        uint32_t t = 0U;
+        double v = (seed % 3U == 0U) ? 0.0 : (0.25 * (double)(lcg(&x) % 41U) - 5.0); /* -5..+5 m/s */
+        double d = 0.0;
+        double a = 0.0;
+        int hold = 0;
+        fake_reset();
+        fake_default_params(&p, 0U);
+        assert_int_equal(odo_init(&st, &p), ODO_OK);
+        for (int c = 0; c < 1000; c++)
+        {
+            if (c % 200 == 0)
+            {
+                a = -2.5 + 5.0 * (double)(lcg(&x) % 1001U) / 1000.0;
+                hold = (int)(lcg(&x) % 2U); /* 1: braking holds the train once it has stopped */
+                if ((seed % 2U) == 0U)
+                {
+                    /* a roll-back under gravity (at most 0.4 m/s^2), then a start either way */
+                    a = ((c / 200) % 2 == 0) ? (-0.4 + 0.8 * (double)(lcg(&x) % 1001U) / 1000.0) : a;
+                }
+            }
+            for (int i = 0; i < 10000; i++)
+            {
+                double a_now = a;
+                if (hold && (v == 0.0))
+                {
+                    a_now = 0.0;
+                }
+                t++;
+                {
+                    const double v1 = v + a_now * 1e-6;
+                    if (hold && (v != 0.0) && ((v > 0.0) != (v1 > 0.0)) && (v * a_now < 0.0))
+                    {
+                        d += 0.5 * v * 1e-6; /* stopped within this microsecond */
+                        v = 0.0;
+                    }
+                    else
+                    {
+                        d += v * 1e-6 + 0.5 * a_now * 1e-12;
+                        v = v1;
+                    }
+                }
+                fake_wheel_move(&w[0], 0U, d, t);
+                fake_wheel_move(&w[1], 1U, d, t);
+            }
+            fake.timer_us = t;
+            fake.tx_len = 0;
+            assert_int_equal(odo_step(&st, &o), ODO_OK);
+            for (int k = 0; k < (int)ODO_ALGO_COUNT; k++)
+            {
+                const odo_report_t *r = &o.report[k];
+                const double d_um = d * 1e6;
+                if (!((double)r->v_min_mps - 1e-3 <= v && v <= (double)r->v_max_mps + 1e-3 &&
+                      (double)r->d_min_um <= d_um && d_um <= (double)r->d_max_um))
+                {
+                    fail_msg("seed %u algorithm %d cycle %d (a %.3f hold %d): v %.4f in [%.4f, %.4f]? "
+                             "d %.0f um in [%lld, %lld]?", (unsigned)seed, k, c, a, hold, v,
+                             (double)r->v_min_mps, (double)r->v_max_mps, d_um,
+                             (long long)r->d_min_um, (long long)r->d_max_um);
+                }
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -215,6 +296,7 @@ int main(void)
         cmocka_unit_test(test_odo_step_flags_zero_and_too_long_periods),
         cmocka_unit_test(test_odo_step_reports_hal_capture_fault),
         cmocka_unit_test(test_adhering_motions_stay_inside_both_intervals_of_both_algorithms),
+        cmocka_unit_test(test_motions_that_stop_and_start_the_other_way_stay_inside_both_intervals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
