@@ -43,6 +43,8 @@
    (long-service with balises every 5 km: containment 0.095). Before any balise the diameter
    tolerance covers the creep, and a walk would only let the unobserved scales drift. */
 #define INS_CREEP_RW_PER_RTS 3.0e-4f
+/* the wheel scale states k0, k1 (consider states of the wheel and radar updates) */
+#define INS_SCALES_MASK ((1UL << INS_K0) | (1UL << INS_K1))
 
 const ins_params_t ins_default_params = {
     0.01f,   /* accel_noise_mps2_rthz */
@@ -188,6 +190,8 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->balises = 0U;
     s->age_us = 0U;
     s->extra_um = 0;
+    s->creep_v_mps = 0.0f;
+    s->creep_um = 0;
     s->mode = ODO_MODE_NO_MOTION_DATA;
     s->status = 0U;
     return ODO_OK;
@@ -232,8 +236,12 @@ static float ins_innov_var(const ins_state_t *s, const float h[INS_N], float r)
 /* Scalar update z = h(x) + n, var(n) = r, linearised H, innovation nu = z - h.
    Joseph form P+ = (I - K H) P (I - K H)' + K r K', expanded for one row H:
    P+ = P - K (HP) - (PH') K' + (H P H' + r) K K'; upper triangle computed, then mirrored.
+   The expansion holds for any gain K, so the states in `consider` (bit i: state i) get a
+   zero gain: they are not corrected by this measurement, but their uncertainty still enters
+   its innovation variance and their covariances (Schmidt-Kalman "consider" states).
    Returns false (no update) when nu^2 > gate^2 * (H P H' + r). */
-static bool ins_update(ins_state_t *s, const float h[INS_N], float nu, float r, float gate_sigma)
+static bool ins_update_consider(ins_state_t *s, const float h[INS_N], float nu, float r, float gate_sigma,
+                                uint32_t consider)
 {
     float ph[INS_N];
     float kg[INS_N];
@@ -259,7 +267,7 @@ static bool ins_update(ins_state_t *s, const float h[INS_N], float nu, float r, 
         float dx[INS_N];
         for (i = 0U; i < INS_N; i++)
         {
-            kg[i] = ph[i] / sv;
+            kg[i] = ((consider & (1UL << i)) != 0U) ? 0.0f : (ph[i] / sv);
             dx[i] = kg[i] * nu;
         }
         for (i = 0U; i < INS_N; i++)
@@ -279,6 +287,11 @@ static bool ins_update(ins_state_t *s, const float h[INS_N], float nu, float r, 
         ok = true;
     }
     return ok;
+}
+
+static bool ins_update(ins_state_t *s, const float h[INS_N], float nu, float r, float gate_sigma)
+{
+    return ins_update_consider(s, h, nu, r, gate_sigma, 0U);
 }
 
 /* P = F P F' + Q for F = I + A dt, A: ds<-dv, dv<-db, dv<-dtheta, dtheta<-dbg (rows then
@@ -503,7 +516,11 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
         }
         else
         {
-            used = ins_update(s, h, nu, sig * sig, q->gate_sigma);
+            /* the wheel scales are consider states here: a wheel that creeps or slips within
+               the gates would otherwise be explained by a scale error (traction at mu 0.06 for
+               4 min: k0 reached -10 % against a tolerance of 1 %, the speed 9 % low inside a
+               narrow interval); they are calibrated by balise pairs only (ins_balise) */
+            used = ins_update_consider(s, h, nu, sig * sig, q->gate_sigma, INS_SCALES_MASK);
         }
         if ((!used) && cand)
         {
@@ -541,12 +558,30 @@ static bool ins_radar(ins_state_t *s, const ins_input_t *in)
     const float sig = s->prm.radar_sigma_fixed_mps + (s->prm.radar_sigma_rel * algo_absf(in->radar_v_mps));
     h[INS_V] = g;
     h[INS_KR] = v_then;
-    return ins_update(s, h, in->radar_v_mps - (v_then * g), sig * sig, s->prm.gate_sigma);
+    return ins_update_consider(s, h, in->radar_v_mps - (v_then * g), sig * sig, s->prm.gate_sigma, INS_SCALES_MASK);
 }
 
 /* The fix is the train's position at the frame's stamp: carried to this step by the speed
    over the age (a step at most), pos_now = pos + v * age. */
-static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us, uint32_t *ss)
+/* The true wheel scales lie within the parameter block's tolerance: an estimate outside is
+   brought back to it (the deterministic scale bound of the report rests on |k| <= tol). */
+static void ins_clamp_scales(ins_state_t *s, float tol)
+{
+    uint32_t i;
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        if (s->k[i] > tol)
+        {
+            s->k[i] = tol;
+        }
+        if (s->k[i] < -tol)
+        {
+            s->k[i] = -tol;
+        }
+    }
+}
+
+static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us, float p_tol, uint32_t *ss)
 {
     uint32_t j;
     const uint32_t age = (age_us < ODO_CFG_CAN_STALE_US) ? age_us : ODO_CFG_CAN_STALE_US;
@@ -560,8 +595,21 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
         const float r = 2.0f * (b->accuracy_m * b->accuracy_m);
         if (!ins_update(s, h, nu, r, s->prm.gate_sigma))
         {
+            /* The balise is outside the interval it should fall in: the filter's distance
+               since the last balise is wrong beyond its own uncertainty (a model error). A
+               fault, flagged; and recovered from: the distance variance grows by the
+               innovation and the wheel scales are re-opened to the tolerance (a PSD
+               addition), so that this fix is taken and the next pair calibrates the scales
+               again. Before, such a filter refused every later balise too (wheels 8 % small:
+               the distance error grew to 5.7 % of the distance travelled). */
+            const float tol2 = p_tol * p_tol;
             *ss |= ODO_SS_BALISE_ERROR;
+            s->P[INS_S][INS_S] += nu * nu;
+            s->P[INS_K0][INS_K0] += tol2;
+            s->P[INS_K1][INS_K1] += tol2;
+            (void)ins_update(s, h, nu, r, s->prm.gate_sigma);
         }
+        ins_clamp_scales(s, p_tol);
     }
     /* re-anchor: the error of s at this balise becomes the reference error */
     for (j = 0U; j < INS_N; j++)
@@ -574,6 +622,59 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
     s->ref_pos_um = pos_um;
     s->have_ref = true;
     s->balises++;
+}
+
+/* The interval's share of the wheel scale errors, by construction. The scale errors are taken
+   in the basis of their mean m = (k0 + k1)/2 and half-difference h = (k0 - k1)/2 (a balise pair
+   calibrates m, the mean of the two wheels, long before h). The linear error model of state x
+   (distance or speed) is dx = c_m dm + c_h (dh - r dm) + rest (the regression of x's error on m,
+   then on what of h m does not explain; no 2x2 inverse), var(rest) = P_xx - what they explain.
+   The scale errors are bounded: |k_true,i - k_i| <= B_i = tol + |k_i| (|k_true| <= tol, the
+   parameter block's tolerance), so |dm|, |dh| <= (B_0 + B_1)/2, or interval_sigma of their own
+   calibration by balise pairs where that is smaller. x's interval is then interval_sigma
+   sqrt(var(rest)) + |c_m - c_h r| bm + |c_h| bh: the scale part is added as a bound, not in
+   quadrature. (In quadrature, with one sigma = tol, a wheel at the tolerance gave an interval of
+   6 tol; with one sigma = tol / 6 a wheel at the tolerance plus noise of two sigma fell outside.) */
+static void ins_scale_split(const ins_state_t *s, float tol, uint32_t x, float *var_rest, float *det)
+{
+    const float a = s->P[INS_K0][INS_K0];
+    const float b = s->P[INS_K0][INS_K1];
+    const float d = s->P[INS_K1][INS_K1];
+    const float pmm = 0.25f * ((a + (2.0f * b)) + d);
+    const float phh = 0.25f * ((a - (2.0f * b)) + d);
+    const float pmh = 0.25f * (a - d);
+    const float pxm = 0.5f * (s->P[x][INS_K0] + s->P[x][INS_K1]);
+    const float pxh = 0.5f * (s->P[x][INS_K0] - s->P[x][INS_K1]);
+    const float box = 0.5f * ((tol + algo_absf(s->k[0])) + (tol + algo_absf(s->k[1])));
+    const float cal_m = s->prm.interval_sigma * ins_sqrt_upper(pmm);
+    const float cal_h = s->prm.interval_sigma * ins_sqrt_upper(phh);
+    const float bm = (cal_m < box) ? cal_m : box;
+    const float bh = (cal_h < box) ? cal_h : box;
+    float c_m = 0.0f;
+    float c_h = 0.0f;
+    float r = 0.0f;
+    float explained = 0.0f;
+    if (pmm > 0.0f)
+    {
+        r = pmh / pmm;
+        c_m = pxm / pmm;
+        explained = c_m * pxm;
+    }
+    {
+        const float du = phh - (r * pmh); /* var(dh - r dm) */
+        const float pu = pxh - (r * pxm); /* cov(dx, dh - r dm) */
+        if (du > (1.0e-4f * phh))
+        {
+            c_h = pu / du;
+            explained += c_h * pu;
+        }
+    }
+    *var_rest = s->P[x][x] - explained;
+    if (!(*var_rest > 0.0f))
+    {
+        *var_rest = 0.0f;
+    }
+    *det = (algo_absf(c_m - (c_h * r)) * bm) + (algo_absf(c_h) * bh);
 }
 
 odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, odo_report_t *r)
@@ -617,10 +718,16 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             const float sq = s->prm.wheel_sigma_fixed_mps + (s->prm.wheel_sigma_rel * algo_absf(m->v_mps));
             float sig = (hi > lo) ? hi : lo;
             sig = (sig > sq) ? sig : sq;
-            s->v = m->v_mps;
+            const uint32_t kk = INS_K0 + k;
+            s->v = m->v_mps * (1.0f + s->k[k]);
             /* its uncertainty: the measurement's bounds taken as one sigma, at least the
-               wheel noise (the row and column of v are still zero: nothing correlates yet) */
-            s->P[INS_V][INS_V] = sig * sig;
+               wheel noise, and the wheel's scale: v = z (1 + k), so dv = z dk + noise, which
+               correlates v with k (without it the filter took the speed of a wheel 8 % smaller
+               than configured as known, and its interval missed the truth from the first
+               kilometre on, every balise refused by the gate) */
+            s->P[INS_V][INS_V] = (sig * sig) + ((m->v_mps * m->v_mps) * s->P[kk][kk]);
+            s->P[INS_V][kk] = m->v_mps * s->P[kk][kk];
+            s->P[kk][INS_V] = s->P[INS_V][kk];
             s->measured = true;
         }
         ins_propagate(s, in, dt, s->still && all_still, all_still);
@@ -640,13 +747,32 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
                                 ins_sqrt_upper(ins_accel_var(s))))))
         {
             float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-            zupt = ins_update(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma);
+            zupt = ins_update_consider(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma,
+                                       INS_SCALES_MASK);
             if (in->gyro_ok)
             {
                 ins_zaru(s, in, dt);
             }
         }
         s->still = zupt;
+        /* creep: a credible wheel reads the train's speed within ODO_CFG_CREEP_REL (SCMT's
+           allowance); the speed carried from it keeps that bias until rest is observed */
+        if (zupt)
+        {
+            s->creep_v_mps = 0.0f;
+        }
+        else if (used_any)
+        {
+            s->creep_v_mps = ODO_CFG_CREEP_REL * algo_absf(s->v);
+        }
+        else
+        {
+            /* carried */
+        }
+        if (!(s->still && all_still))
+        {
+            s->creep_um += algo_ceil_um(s->creep_v_mps * dt);
+        }
         if (in->radar_ok)
         {
             radar_used = ins_radar(s, in);
@@ -657,7 +783,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         }
         if ((in->balise != NULL) && in->balise->pending)
         {
-            ins_balise(s, in->balise, in->balise_age_us, &ss);
+            ins_balise(s, in->balise, in->balise_age_us, p->wheel_diameter_tolerance, &ss);
         }
     }
 
@@ -710,9 +836,18 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     s->status = ((st[0] | (st[1] << 8U)) | ss);
 
     /* + one edge since the newest one, of the largest wheel the diameter tolerance admits */
-    half_um = (algo_ceil_um(s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_S][INS_S])) + s->extra_um) +
-              algo_ceil_um(algo_largest_edge_m(len, p));
-    sd_v = s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_V][INS_V]);
+    {
+        float var_s;
+        float var_v;
+        float det_s;
+        float det_v;
+        ins_scale_split(s, p->wheel_diameter_tolerance, INS_S, &var_s, &det_s);
+        ins_scale_split(s, p->wheel_diameter_tolerance, INS_V, &var_v, &det_v);
+        half_um = ((algo_ceil_um((s->prm.interval_sigma * ins_sqrt_upper(var_s)) + det_s) + s->extra_um) +
+                   s->creep_um) +
+                  algo_ceil_um(algo_largest_edge_m(len, p));
+        sd_v = ((s->prm.interval_sigma * ins_sqrt_upper(var_v)) + det_v) + s->creep_v_mps;
+    }
     r->d_est_um = s->s_um;
     r->d_min_um = s->s_um - half_um;
     r->d_max_um = s->s_um + half_um;

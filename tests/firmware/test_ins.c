@@ -650,9 +650,73 @@ static void test_ins_covariance_stays_symmetric_with_positive_diagonal(void **s)
     assert_true(r.contained);
 }
 
+/* Issue #15, class "wheels worn inside the tolerance": wheels of 0.85 m configured as 0.92 m
+   (-7.6 %, tolerance 10 %), first measured at 83 m/s, balise groups every 2.5 km. The speed
+   and distance intervals hold the truth in every cycle (v = z (1 + k): the first measurement's
+   uncertainty includes its wheel's scale, and the scale part of the interval is its bound), and
+   the balise pair calibrates the scale so that the speed estimate is then within 0.5 % of the
+   truth. Before: the speed was taken as known to 0.06 m/s, the interval missed the truth from the
+   first kilometre and every balise was refused. */
+static void test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_balises_calibrate_them(void **s)
+{
+    static rig_t r;
+    int k;
+    (void)s;
+    rig_init(&r, 0.85, 0.92f, 0.1f);
+    r.v = 83.0;
+    for (k = 0; k < 3; k++)
+    {
+        r.balise_pos[k] = 2500.0 * (double)(k + 1);
+    }
+    r.n_balise = 3;
+    while (r.next_balise < 3)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (k = 0; k < 500; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+    assert_true(fabs((double)ins_rep(&r)->v_est_mps - r.v) < 0.005 * r.v);
+    assert_true((ins_rep(&r)->sensor_status & ODO_SS_BALISE_ERROR) == 0U);
+}
+
+/* Issue #15, class "traction for minutes on low adhesion": both powered axles creep 1.2 % above
+   the train (inside the creep allowance of a credible wheel) while it accelerates at 0.05 m/s^2
+   for 150 s from rest, the accelerometer biased by 0.02 m/s^2. The filter must not explain the
+   creep by a wheel-scale error beyond the tolerance (1 %): both intervals hold the truth in every
+   cycle and the scale estimates stay inside the tolerance. (The plant scenario of the class is
+   vectors/scenarios/counterexamples/ins-scale-absorbs-slip: k0 reached -10 % there and the speed
+   ran 9 % low inside a narrow interval, containment 0.41.) */
+static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels(void **s)
+{
+    static rig_t r;
+    static const double CREEP[2] = {1.012, 1.012};
+    int k;
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.accel_bias = 0.02;
+    for (k = 0; k < 100; k++)
+    {
+        rig_cycle(&r, 0.0, ADHERE);
+    }
+    for (k = 0; k < 15000; k++)
+    {
+        rig_cycle(&r, 0.05, CREEP);
+    }
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+    assert_true(fabs((double)st.ins.k[0]) <= 0.01 + 1e-6);
+    assert_true(fabs((double)st.ins.k[1]) <= 0.01 + 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels),
+        cmocka_unit_test(test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_balises_calibrate_them),
         cmocka_unit_test(test_ins_tracks_constant_acceleration_closed_form),
         cmocka_unit_test(test_ins_removes_g_sin_theta_on_a_gradient),
         cmocka_unit_test(test_ins_gates_a_sliding_axle_and_uses_the_other),

@@ -322,6 +322,8 @@ typedef struct
     uint32_t balises;          /**< balises used */
     uint32_t age_us;           /**< age of the newest measurement used [us] */
     int64_t  extra_um;         /**< deterministic interval allowance of the power-up cycles [um] */
+    float    creep_v_mps;      /**< bound on the creep bias of the speed carried from a credible wheel [m/s] */
+    int64_t  creep_um;         /**< deterministic interval allowance of that bias, integrated [um] */
     uint32_t mode;
     uint32_t status;
 } ins_state_t;
