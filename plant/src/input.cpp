@@ -234,9 +234,14 @@ Phase read_phase(const Reader& r, const json& j, const std::string& p) {
     ph.mode = PhaseMode::kHold;
     r.object(j, p, {"mode", "until"});
     ph.demand = 1.0;
+  } else if (mode == "reversal") {
+    ph.mode = PhaseMode::kReversal;
+    r.object(j, p, {"mode", "until"});
+    ph.demand = 1.0;
   } else {
     const json& v = j["mode"];
-    r.fail(p + ".mode", "one of \"traction\", \"cruise\", \"coast\", \"brake\", \"emergency\", \"hold\"", &v);
+    r.fail(p + ".mode",
+           "one of \"traction\", \"cruise\", \"coast\", \"brake\", \"emergency\", \"hold\", \"reversal\"", &v);
   }
   const std::string up = p + ".until";
   const json& u = r.sub(j, p, "until", {"speed_mps", "distance_m", "time_s", "duration_s", "standstill"});
@@ -258,6 +263,9 @@ Phase read_phase(const Reader& r, const json& j, const std::string& p) {
     ph.until = UntilKind::kStandstill;
     if (!r.boolean(u, up, "standstill")) r.fail(up + ".standstill", "true", &u["standstill"]);
   }
+  // A reversal holds the brake after the handle flips: a speed or a position is never reached.
+  if (ph.mode == PhaseMode::kReversal && (ph.until == UntilKind::kSpeed || ph.until == UntilKind::kDistance))
+    r.fail(up, "duration_s, time_s or standstill in a reversal phase", &u);
   return ph;
 }
 
@@ -826,8 +834,10 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
   check_track_geometry(r.file(), in.track);
 
   // driver
-  const json& d = r.sub(doc, "", "driver", {"initial_speed_mps", "phases"});
+  const json& d = r.sub(doc, "", "driver", {"initial_speed_mps", "initial_position_m", "phases"});
   in.driver.initial_speed_mps = r.number(d, "driver", "initial_speed_mps", -150.0, 150.0);
+  if (d.contains("initial_position_m"))  // optional: a track position on the track
+    in.driver.initial_position_m = r.number(d, "driver", "initial_position_m", 0.0, in.track.length_m);
   const json& ph = r.array(d, "driver", "phases", 1, 10000);
   for (std::size_t i = 0; i < ph.size(); ++i)
     in.driver.phases.push_back(read_phase(r, ph[i], "driver.phases[" + std::to_string(i) + "]"));

@@ -84,9 +84,14 @@ class Controllers {
   }
   /// Runs the controllers due at t (t == next_sample_s()) on state y; true if an input changed.
   bool sample(double t_s, const double* y, const DriverCommand& cmd) {
+    // Peripheral speeds in the direction of travel selected (cmd.direction, the handle): the
+    // controllers' reference speeds, slip thresholds and criteria assume forward motion, and
+    // a reversed train is its own mirror image (exactly the raw speeds when forward).
     std::vector<double> v(static_cast<std::size_t>(model_.num_wheelsets()));
-    for (int i = 0; i < model_.num_wheelsets(); ++i)
-      v[static_cast<std::size_t>(i)] = model_.wheel_speed_mps(y, i);
+    for (int i = 0; i < model_.num_wheelsets(); ++i) {
+      const double w = model_.wheel_speed_mps(y, i);
+      v[static_cast<std::size_t>(i)] = cmd.direction < 0.0 ? -w : w;
+    }
     bool changed = false;
     if (wsp_on_ && static_cast<double>(wsp_k_) * wsp_.period_s() <= t_s) {
       wsp_.sample(t_s, v, (cmd.brake_demand > 0.0 || cmd.emergency) && !model_.latched());
@@ -171,6 +176,9 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
   driver.start_phase(0.0, v0);
   Controllers controllers(in, model);
   model.initial_state(v0, driver.command(0.0, v0, model), y.data());
+  // driver.initial_position_m: y[0] is the track position s in both models (their headers).
+  const double s0 = in.driver.initial_position_m;
+  y[0] = s0;
 
   std::vector<Tachometer> tachos;
   for (const auto& tp : in.tachometers)
@@ -258,10 +266,8 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
   auto settle = [&](double t_s, double* ys, bool latch_root) {
     bool released = false;
     for (int guard = 0; guard < 4; ++guard) {
-      while (!driver.finished() && driver.met_at_start(t_s, ys[0], ys[2], model)) {
-        driver.next_phase();
-        if (!driver.finished()) driver.start_phase(t_s, ys[2]);
-      }
+      // A reversal at rest flips the handle here and stays current (Driver::condition_met).
+      while (!driver.finished() && driver.met_at_start(t_s, ys[0], ys[2], model)) driver.condition_met(t_s, ys[2]);
       const DriverCommand cmd = system.command(ys);
       bool changed = false;
       if (model.latched()) {
@@ -415,7 +421,7 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
       odosil_lcm::truth_t tr{};
       tr.t_ns = tick_ns;
       tr.cycle = next_tick;
-      tr.s_m = mo.s_m;
+      tr.s_m = mo.s_m - s0;  // displacement since the start (mo.s_m: track position)
       tr.path_m = mo.path_m;
       tr.v_mps = mo.v_mps;
       tr.a_mps2 = mo.a_mps2;
@@ -493,8 +499,7 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
       for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = integ.y()[i];
       bool changed = false;
       if (fired[kRootUntil] != 0 && !driver.finished() && !system.finishing_) {
-        driver.next_phase();
-        if (!driver.finished()) driver.start_phase(tb, y[2]);
+        driver.condition_met(tb, y[2]);  // next phase, or a reversal's flip at rest
         changed = true;
       }
       const bool was_latched = model.latched();

@@ -410,7 +410,9 @@ void Vehicle3dModel::evaluate(const double* y, const DriverCommand& cmd, double*
     ydot[index(i, kEvr)] = (u_r - x_r) / br.evr_time_constant_s;
     ydot[index(i, kEvs)] = (u_s - x_s) / br.evs_time_constant_s;
     ydot[index(i, kCylinder)] = x_r * (y[4] - p_c) / br.cylinder_fill_time_constant_s - x_s * p_c / br.cylinder_vent_time_constant_s;
-    const double t_cmd = w.powered ? traction_torque_Nm(cmd.traction_effort, y[index(i, kOmega)]) : 0.0;
+    // signed: the direction handle (DriverCommand::direction) sets the sense of the torque
+    const double t_cmd =
+        w.powered ? cmd.direction * traction_torque_Nm(cmd.traction_effort, y[index(i, kOmega)]) : 0.0;
     ydot[index(i, kTorque)] = (t_cmd - y[index(i, kTorque)]) / veh_.traction.torque_time_constant_s;
   }
   const double s = y[0], v = y[2];

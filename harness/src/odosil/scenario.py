@@ -32,7 +32,9 @@ from .schema import ABSENT, REQUIRED, Field, Validator, fpath, walk, type_text, 
     constraint_text, default_text
 
 ALGORITHMS = ("scmt", "ins_git")
-PHASE_MODES = ("traction", "cruise", "coast", "brake", "emergency", "hold")
+PHASE_MODES = ("traction", "cruise", "coast", "brake", "emergency", "hold", "reversal")
+# A reversal holds the brake once the handle has flipped: a speed or a position is never reached.
+REVERSAL_UNTIL_KEYS = ("duration_s", "time_s", "standstill")
 ADHESION_MODELS = ("polach", "energy", "hysteretic")
 UNTIL_KEYS = ("speed_kmh", "distance_m", "time_s", "duration_s", "standstill")
 CAN_BITRATES = (125000, 250000, 500000, 1000000)
@@ -176,14 +178,23 @@ ZONE_ADHESION = Field("map", "an adhesion zone", REQUIRED, fields={
                           exclusive_minimum=True, maximum=100.0),
 })
 UNTIL = Field("map", "when the phase ends: exactly one key", REQUIRED, fields={
-    "speed_kmh": _f("speed reached (rising in traction, falling in braking)", ABSENT, minimum=0),
-    "distance_m": _f("position along the track reached", ABSENT, minimum=0),
+    "speed_kmh": _f("speed in the direction of travel reached (rising in traction, falling "
+                    "in braking): |v| while the train moves the way the direction handle is set",
+                    ABSENT, minimum=0),
+    "distance_m": _f("track position reached, either way (crossed downwards when going back)",
+                     ABSENT, minimum=0),
     "time_s": _f("absolute simulated time reached", ABSENT, minimum=0),
-    "duration_s": _f("time spent in this phase", ABSENT, minimum=0),
+    "duration_s": _f("time spent in this phase (`reversal`: from the instant the handle "
+                     "flips, at rest)", ABSENT, minimum=0),
     "standstill": Field("bool", "the train has stopped (must be true)", ABSENT),
 })
 PHASE = Field("map", "one driver phase", REQUIRED, fields={
-    "mode": Field("str", "driver command", choices=PHASE_MODES),
+    "mode": Field("str", "driver command; `reversal` is the cab's direction handle: a "
+                  "full-service brake to rest if moving, then the direction of travel flips "
+                  "(forward, towards A, <-> reverse, towards B) and the brake is held until "
+                  "`until` (`duration_s`, `time_s` or `standstill`); later `traction` pulls and "
+                  "`cruise` holds in the direction selected; the run starts forward",
+                  choices=PHASE_MODES),
     "effort": _f("traction effort, fraction of the traction limit (traction only)", ABSENT,
                  minimum=0, maximum=1),
     "demand": _f("brake demand, fraction of full service (brake only; `emergency` is the "
@@ -246,6 +257,10 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
     }, default=REQUIRED),
     "driver": _map("the driver's commands", {
         "initial_speed_kmh": _f("speed at the start", 0.0, minimum=0),
+        "initial_position_m": _f("track position of the train at the start (zone maps, "
+                                 "balises and faults by position are track positions; the "
+                                 "truth `s_true_m` is the displacement from here); absent: 0",
+                                 ABSENT, minimum=0),
         "phases": Field("list", "phases in order; the run ends after the last",
                         REQUIRED, item=PHASE, min_items=1),
     }, default=REQUIRED),
@@ -721,10 +736,19 @@ def _check_semantics(v: Validator, d: dict, vehicle: dict) -> None:
                       ", ".join(given) if given else "none")
         elif given[0] == "standstill" and until["standstill"] is not True:
             v.problem(fpath(p, "until.standstill"), "true", describe(until["standstill"]))
+        elif mode == "reversal" and given[0] not in REVERSAL_UNTIL_KEYS:
+            v.problem(fpath(p, "until"), "one of " + ", ".join(REVERSAL_UNTIL_KEYS)
+                      + " in a reversal phase (the brake is held after the handle flips)",
+                      given[0])
         elif given[0] == "distance_m" and until["distance_m"] > track["length_m"]:
             v.problem(fpath(p, "until.distance_m"),
                       f"a position <= track.length_m = {track['length_m']:g}",
                       describe(until["distance_m"]))
+
+    s0 = d["driver"].get("initial_position_m")
+    if s0 is not None and isinstance(track.get("length_m"), (int, float)) and s0 > track["length_m"]:
+        v.problem("driver.initial_position_m",
+                  f"a position <= track.length_m = {track['length_m']:g}", describe(s0))
 
     n_ws = len(vehicle.get("wheelsets", []))
     tachos = d["sensors"]["tachometers"]
@@ -811,6 +835,9 @@ def plant_input(sc: Scenario) -> dict:
         },
         "driver": {
             "initial_speed_mps": d["driver"]["initial_speed_kmh"] / KMH_PER_MPS,
+            # only when given: other plant inputs stay as they were
+            **({"initial_position_m": d["driver"]["initial_position_m"]}
+               if "initial_position_m" in d["driver"] else {}),
             "phases": phases,
         },
         "sensors": {
@@ -914,7 +941,9 @@ def reference_markdown() -> str:
         "- `vehicle`: exactly one of `preset` and `file`.",
         "- zone maps (`track.gradient`, `track.adhesion`): the first `from_m` is 0, each next",
         "  one is strictly greater, all below `track.length_m`.",
-        "- `driver.phases[].until`: exactly one key; `standstill` must be `true`.",
+        "- `driver.phases[].until`: exactly one key; `standstill` must be `true`; a",
+        "  `reversal` phase takes `duration_s`, `time_s` or `standstill` only.",
+        "- `driver.initial_position_m` <= `track.length_m`.",
         "- `effort` only and always in a `traction` phase, `demand` only and always in `brake`.",
         "- `sensors.tachometers`: at most 2, exactly 2 with `scmt`, on distinct wheelsets",
         "  that exist on the vehicle.",

@@ -23,7 +23,8 @@
 // Brake torque capacity:  T_b = mu_pad(u) * k_clamp * p_c * r_f,   mu_pad(u) = mu_p (1 + a u)/(1 + b u),
 //   u = |omega r| the pad sliding speed at the wheel tread scale, k_clamp [N/Pa] the clamping force per
 //   cylinder pressure, r_f the friction radius.
-// Torque demand:   T_cmd = effort * min(T_max, P_max/|omega|)   (powered axles);
+// Torque demand:   T_cmd = d * effort * min(T_max, P_max/|omega|)   (powered axles), d = +1 forward,
+//   -1 reverse: the driver's direction handle (DriverCommand::direction);
 // motor torque at the axle T_t,i = k_as,i * T_d,i, k_as,i the anti-slip torque factor (1 without
 //   anti-slip), applied at once: electrical time constants are neglected (plant.md, "Traction").
 // Equations of motion (free mode):

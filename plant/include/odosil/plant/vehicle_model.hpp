@@ -12,6 +12,11 @@ struct DriverCommand {
   double traction_effort = 0.0;  ///< fraction of the traction limit [0..1]
   double brake_demand = 0.0;     ///< fraction of the full-service brake [0..1]
   bool emergency = false;        ///< emergency brake (cylinder pressure to its emergency value)
+  /// Direction of travel selected by the driver (the cab's direction handle): +1 forward,
+  /// towards A (+s); -1 reverse, towards B. The traction torque acts in this direction:
+  /// T_cmd = direction * effort * min(T_max, P_max/|omega|) [-]; brakes and resistances
+  /// oppose the motion whatever it is.
+  double direction = 1.0;
 };
 
 /// Per-axle brake valve command of the WSP: EVR open (fill), both closed (hold), EVS open (vent).
