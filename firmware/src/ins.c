@@ -860,6 +860,26 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         r->v_est_mps = 0.0f;
         algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &r->v_min_mps, &r->v_max_mps, &grow);
     }
+    else if (zupt)
+    {
+        /* Rest as the wheels see it (no edge for the standstill window) bounds the wheels'
+           speed only by what an edge-free window admits (git: L/tau + a_max tau/2, at most
+           sqrt(2 a_max L)); the zero-velocity update's sigma is a model, not that bound.
+           The carbody, where the IMU and the reference point are, can move on its
+           suspension meanwhile (a brake release, the first traction: 0.04 m/s measured on
+           the full 3D plant with the wheels still). The speed interval at rest therefore
+           holds the tachometers' rest bounds too, as SCMT's does. */
+        bool grow;
+        float lo;
+        float hi;
+        algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &lo, &hi, &grow);
+        r->v_min_mps = (lo < r->v_min_mps) ? lo : r->v_min_mps;
+        r->v_max_mps = (hi > r->v_max_mps) ? hi : r->v_max_mps;
+    }
+    else
+    {
+        /* the filter's interval */
+    }
     r->a_mps2 = s->a;
     r->direction = algo_direction(r->v_est_mps, (uint8_t)ODO_DIR_UNKNOWN);
     r->standstill = all_still && zupt;

@@ -690,6 +690,48 @@ static void test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_ba
    cycle and the scale estimates stay inside the tolerance. (The plant scenario of the class is
    vectors/scenarios/counterexamples/ins-scale-absorbs-slip: k0 reached -10 % there and the speed
    ran 9 % low inside a narrow interval, containment 0.41.) */
+/* Requirement: the speed interval holds at rest as the wheels see it. With the wheels still
+   (no edge for the standstill window) the carbody, where the IMU and the reference point
+   are, still moves on its suspension when the brakes release or traction first pulls: the
+   full 3D plant showed 0.04 m/s and 6 mm with both wheelsets at rest (reference scenario
+   shunting-reversal, cycle 13591). The zero-velocity update's sigma is no bound on that;
+   before the fix the interval at rest was +/-0.038 m/s and missed the truth. */
+static void test_ins_speed_interval_holds_while_the_carbody_moves_on_its_suspension_over_still_wheels(void **s)
+{
+    static rig_t r;
+    static const double STILL[2] = {0.0, 0.0};
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    for (int k = 0; k < 500; k++)
+    {
+        rig_cycle(&r, 0.0, STILL);
+    }
+    assert_true(ins_rep(&r)->standstill);
+    for (int rep = 0; rep < 3; rep++)
+    {
+        /* a surge of the carbody: up to 0.04 m/s, 3.6 mm, back to rest */
+        for (int k = 0; k < 4; k++)
+        {
+            rig_cycle(&r, 1.0, STILL);
+        }
+        for (int k = 0; k < 5; k++)
+        {
+            rig_cycle(&r, 0.0, STILL);
+        }
+        for (int k = 0; k < 4; k++)
+        {
+            rig_cycle(&r, -1.0, STILL);
+        }
+        for (int k = 0; k < 100; k++)
+        {
+            rig_cycle(&r, 0.0, STILL);
+        }
+        r.s = 0.0; /* the carbody swings back over the still wheels */
+    }
+    assert_true(r.speed_contained);
+    assert_true(ins_rep(&r)->standstill);
+}
+
 static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels(void **s)
 {
     static rig_t r;
@@ -715,6 +757,7 @@ static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_whee
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_ins_speed_interval_holds_while_the_carbody_moves_on_its_suspension_over_still_wheels),
         cmocka_unit_test(test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels),
         cmocka_unit_test(test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_balises_calibrate_them),
         cmocka_unit_test(test_ins_tracks_constant_acceleration_closed_form),
