@@ -78,6 +78,7 @@ odo_status_t scmt_init(scmt_state_t *s)
     s->a_trusted = 0.0f;
     s->dead_reckoning = false;
     s->dr_sign = 0;
+    s->dr_both_ways = false;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         s->recover_n[i] = 0U;
@@ -359,6 +360,7 @@ static void scmt_enter_dr(scmt_state_t *s, const scmt_input_t *in)
     s->v_min = scmt_minf(s->v_min, v_hist_top);
     s->v_max = scmt_maxf(s->v_max, v_hist_top);
     s->dr_sign = scmt_sign(s->v_est);
+    s->dr_both_ways = false;
     s->dead_reckoning = true;
     s->still_n = 0U;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
@@ -379,6 +381,7 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     float d_est;
     float total;
     int64_t whole;
+    uint32_t i;
     if (in->imu_ok)
     {
         a_used = in->accel_x_mps2 - s->a_offset;
@@ -403,15 +406,26 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     s->v_est += a_used * dt;
     s->v_min += lo_rate * dt;
     s->v_max += hi_rate * dt;
-    /* The bounds are kinematic (every acceleration within [lo_rate, hi_rate]) and hold in
-       either direction: a train that comes to rest during dead reckoning may start the other
-       way at once (the driver's direction handle, a roll-back on a gradient). They are not
-       clamped to the sign dead reckoning began with (that clamp assumed "a train carried by
-       dead reckoning after a slide brakes to rest, it does not reverse": a forward start after
-       a roll-back was 0.0145 m/s outside [-2.6, 0]). Without an accelerometer a_used is the
-       last wheel acceleration, a braking one at a slide: the estimate, not the bounds, stops
-       at rest rather than run on backwards. */
-    if (!in->imu_ok)
+    /* The bounds are kinematic (every acceleration within [lo_rate, hi_rate]). A train carried
+       by dead reckoning through a slide or a spin keeps its direction until it has passed
+       through rest, and at rest its wheels are still (or, once it moves the other way, turn the
+       other way): until an axle has shown either, the bounds and the estimate keep the sign
+       dead reckoning began with. After that the train may have reversed (the driver's
+       direction handle, a roll-back on a gradient), and the bounds hold in either direction
+       unclamped (clamped, a forward start after a roll-back was 0.0145 m/s outside [-2.6, 0]).
+       Without an accelerometer a_used is the last wheel acceleration, a braking one at a
+       slide: the estimate, not the bounds, then stops at rest rather than run on backwards. */
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        const git_meas_t *m = &in->axle[i];
+        if (((m->status & ODO_SS_TACHO_HAL_FAULT) == 0U) &&
+            (((m->status & ODO_SS_TACHO_STANDSTILL) != 0U) ||
+             (m->fresh && ((((int32_t)m->dir) * s->dr_sign) < 0))))
+        {
+            s->dr_both_ways = true;
+        }
+    }
+    if ((!s->dr_both_ways) || (!in->imu_ok))
     {
         if (s->dr_sign > 0)
         {
@@ -424,6 +438,23 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
         else
         {
             /* direction unknown */
+        }
+    }
+    if (!s->dr_both_ways)
+    {
+        if (s->dr_sign > 0)
+        {
+            s->v_min = scmt_maxf(s->v_min, 0.0f);
+            s->v_max = scmt_maxf(s->v_max, 0.0f);
+        }
+        else if (s->dr_sign < 0)
+        {
+            s->v_min = scmt_minf(s->v_min, 0.0f);
+            s->v_max = scmt_minf(s->v_max, 0.0f);
+        }
+        else
+        {
+            /* direction unknown: both signs stay possible */
         }
     }
     s->a_est = a_used;
