@@ -1,14 +1,16 @@
 """The reference scenarios of plant.md on the full 3D plant (issue #6, "Done when"; issue #3):
 vectors/scenarios/reference/{degraded-braking-200, degraded-braking-200-irregular,
-curve-1800, mixed-20km}.yaml, each run once through `odosil run` with default sensors.
+curve-1800, mixed-20km, shunting-reversal}.yaml, each run once through `odosil run` with
+default sensors (shunting-reversal: stops and starts the other way, issue #15).
 
 Required (firmware.md, ertms-scoring.md):
-  - `ins_git` passes every figure of ertms-scoring.md in all four;
+  - `ins_git` passes every figure of ertms-scoring.md in all of them, and its speed interval
+    contains the true speed in every cycle (issue #15);
   - `scmt` breaches the speed envelope in degraded braking (both degraded-braking cases), as
     published for SCMT: its wheels slide and it cannot see the true speed;
   - the safe distance interval contains the true distance in every cycle (containment 1.0)
     for both algorithms in every one (SUBSET-041 §5.3.1.1).
-About 45 s of CPU for the four runs; marked slow."""
+About 60 s of CPU for the five runs; marked slow."""
 
 from __future__ import annotations
 
@@ -20,7 +22,8 @@ import pytest
 pytestmark = [pytest.mark.e2e, pytest.mark.slow]
 
 REFERENCE = Path(__file__).resolve().parents[2] / "vectors" / "scenarios" / "reference"
-CASES = ("degraded-braking-200", "degraded-braking-200-irregular", "curve-1800", "mixed-20km")
+CASES = ("degraded-braking-200", "degraded-braking-200-irregular", "curve-1800", "mixed-20km",
+         "shunting-reversal")
 DEGRADED_BRAKING = ("degraded-braking-200", "degraded-braking-200-irregular")
 
 _RESULTS: dict[str, dict] = {}
@@ -61,6 +64,11 @@ def test_ins_git_passes_every_ertms_figure(results, case):
 @pytest.mark.parametrize("algorithm", ("scmt", "ins_git"))
 def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, algorithm):
     assert results[case][algorithm]["interval"]["containment"] == 1.0, case
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_ins_git_speed_interval_contains_the_true_speed_in_every_cycle(results, case):
+    assert results[case]["ins_git"]["speed"]["interval_containment"] == 1.0, case
 
 
 @pytest.mark.parametrize("case", DEGRADED_BRAKING)

@@ -1,0 +1,50 @@
+"""Requirement (firmware.md, "Outputs"; issue #15): the safe distance interval contains the
+true distance in every cycle of every scenario, and INS/GIT's speed interval the true speed.
+The scenarios of vectors/scenarios/counterexamples/ are the ones that broke it on the
+firmware before issue #15 (each file says how: INS/GIT containment 0.68 with wheel creep
+absorbed as a scale error, 0.002 with wheels worn inside the tolerance); every file there is
+run through `odosil run` and must hold for both algorithms. Marked slow (about 40 s)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+pytestmark = [pytest.mark.e2e, pytest.mark.slow]
+
+COUNTEREXAMPLES = Path(__file__).resolve().parents[2] / "vectors" / "scenarios" / "counterexamples"
+CASES = sorted(p.stem for p in COUNTEREXAMPLES.glob("*.yaml"))
+
+_RESULTS: dict[str, dict] = {}
+
+
+@pytest.fixture(scope="module")
+def results(built, tmp_path_factory):
+    from odosil.cli import main
+    if not _RESULTS:
+        base = tmp_path_factory.mktemp("counterexamples")
+        for case in CASES:
+            out = base / case
+            code = main(["run", str(COUNTEREXAMPLES / f"{case}.yaml"), "--out", str(out),
+                         "--keep-streams", "none"])
+            assert code in (0, 1), f"{case}: odosil run exited {code}"
+            data = json.loads((out / "result.json").read_text())
+            _RESULTS[case] = {r["algorithm"]: r for r in data["results"]}
+    return _RESULTS
+
+
+def test_the_counterexamples_of_issue_15_are_kept():
+    assert {"ins-scale-absorbs-slip", "ins-worn-wheels-balises"} <= set(CASES), CASES
+
+
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("algorithm", ("scmt", "ins_git"))
+def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, algorithm):
+    assert results[case][algorithm]["interval"]["containment"] == 1.0, case
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_ins_git_speed_interval_contains_the_true_speed_in_every_cycle(results, case):
+    assert results[case]["ins_git"]["speed"]["interval_containment"] == 1.0, case
