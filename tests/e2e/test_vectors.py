@@ -27,7 +27,7 @@ GOLDEN = REPO / "vectors" / "golden"
 MAX_VECTOR_BYTES = 3_000_000        # "compact": a few MB at most per vector
 REQUIRED = {"nominal", "degraded-adhesion", "gradient-up", "gradient-down", "standstill",
             "rollback", "timer-wrap", "slow-start", "high-speed-cruise", "imu-absent",
-            "braking-to-stop"}
+            "braking-to-stop", "reversal", "shunting"}
 
 
 def test_there_are_at_least_ten_compact_vectors_with_complete_manifests():
