@@ -635,21 +635,44 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
    sqrt(var(rest)) + |c_m - c_h r| bm + |c_h| bh: the scale part is added as a bound, not in
    quadrature. (In quadrature, with one sigma = tol, a wheel at the tolerance gave an interval of
    6 tol; with one sigma = tol / 6 a wheel at the tolerance plus noise of two sigma fell outside.) */
-static void ins_scale_split(const ins_state_t *s, float tol, uint32_t x, float *var_rest, float *det)
+typedef struct
+{
+    float pmm; /* var(dm) */
+    float phh; /* var(dh) */
+    float pmh; /* cov(dm, dh) */
+    float bm;  /* bound on |dm| */
+    float bh;  /* bound on |dh| */
+} ins_scale_bounds_t;
+
+/* The scale errors' covariance in the (m, h) basis and their bounds: once per report, shared
+   by the distance and the speed. */
+static void ins_scale_bounds(const ins_state_t *s, float tol, ins_scale_bounds_t *b)
 {
     const float a = s->P[INS_K0][INS_K0];
-    const float b = s->P[INS_K0][INS_K1];
+    const float c = s->P[INS_K0][INS_K1];
     const float d = s->P[INS_K1][INS_K1];
-    const float pmm = 0.25f * ((a + (2.0f * b)) + d);
-    const float phh = 0.25f * ((a - (2.0f * b)) + d);
-    const float pmh = 0.25f * (a - d);
+    const float box = 0.5f * ((tol + algo_absf(s->k[0])) + (tol + algo_absf(s->k[1])));
+    float cal_m;
+    float cal_h;
+    b->pmm = 0.25f * ((a + (2.0f * c)) + d);
+    b->phh = 0.25f * ((a - (2.0f * c)) + d);
+    b->pmh = 0.25f * (a - d);
+    cal_m = s->prm.interval_sigma * ins_sqrt_upper(b->pmm);
+    cal_h = s->prm.interval_sigma * ins_sqrt_upper(b->phh);
+    b->bm = (cal_m < box) ? cal_m : box;
+    b->bh = (cal_h < box) ? cal_h : box;
+}
+
+static void ins_scale_split(const ins_state_t *s, const ins_scale_bounds_t *b, uint32_t x, float *var_rest,
+                            float *det)
+{
+    const float pmm = b->pmm;
+    const float phh = b->phh;
+    const float pmh = b->pmh;
     const float pxm = 0.5f * (s->P[x][INS_K0] + s->P[x][INS_K1]);
     const float pxh = 0.5f * (s->P[x][INS_K0] - s->P[x][INS_K1]);
-    const float box = 0.5f * ((tol + algo_absf(s->k[0])) + (tol + algo_absf(s->k[1])));
-    const float cal_m = s->prm.interval_sigma * ins_sqrt_upper(pmm);
-    const float cal_h = s->prm.interval_sigma * ins_sqrt_upper(phh);
-    const float bm = (cal_m < box) ? cal_m : box;
-    const float bh = (cal_h < box) ? cal_h : box;
+    const float bm = b->bm;
+    const float bh = b->bh;
     float c_m = 0.0f;
     float c_h = 0.0f;
     float r = 0.0f;
@@ -841,8 +864,10 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         float var_v;
         float det_s;
         float det_v;
-        ins_scale_split(s, p->wheel_diameter_tolerance, INS_S, &var_s, &det_s);
-        ins_scale_split(s, p->wheel_diameter_tolerance, INS_V, &var_v, &det_v);
+        ins_scale_bounds_t sb;
+        ins_scale_bounds(s, p->wheel_diameter_tolerance, &sb);
+        ins_scale_split(s, &sb, INS_S, &var_s, &det_s);
+        ins_scale_split(s, &sb, INS_V, &var_v, &det_v);
         half_um = ((algo_ceil_um((s->prm.interval_sigma * ins_sqrt_upper(var_s)) + det_s) + s->extra_um) +
                    s->creep_um) +
                   algo_ceil_um(algo_largest_edge_m(len, p));
