@@ -286,16 +286,18 @@ def rerun_command(camp: Campaign, run_id: str) -> str:
     return f"odosil run --campaign {camp.file} --run-id {run_id} --out DIR"
 
 
-def run_spec(camp: Campaign, pr: PlannedRun, runs_dir: Path,
+def run_spec(camp: Campaign | None, pr: PlannedRun, runs_dir: Path,
              timeout_s: float | None, keep_streams: str = "failed",
-             run_report: str = "failed") -> dict:
-    """What engines.run_task needs to run ``pr`` anywhere (plain JSON)."""
+             run_report: str = "failed", rerun: str | None = None) -> dict:
+    """What engines.run_task needs to run ``pr`` anywhere (plain JSON). ``rerun``: the
+    command that re-runs it alone (default: :func:`rerun_command` of ``camp``; a run
+    that is not a campaign's, e.g. ``odosil falsify``'s, gives its own)."""
     from . import paths
     return {"id": pr.id, "scenario": str(pr.scenario), "scenario_name": pr.scenario.stem,
             "overrides": pr.overrides, "seed": pr.seed, "label": pr.label,
             "spec_sha256": pr.spec_sha256(), "runs_dir": str(runs_dir),
             "timeout_s": timeout_s, "keep_streams": keep_streams, "run_report": run_report,
-            "rerun": rerun_command(camp, pr.id),
+            "rerun": rerun if rerun is not None else rerun_command(camp, pr.id),
             "env": {"ODOSIL_BUILD_DIR": str(paths.build_dir()),
                     "ODOSIL_REPO": str(paths.repo_root())}}
 

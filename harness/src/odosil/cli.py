@@ -19,7 +19,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from .run import exit_code, progress_stream, run_scenario
     from .scenario import load_scenario
 
-    if args.campaign is not None or args.run_id is not None:
+    rerun = None
+    if args.falsify is not None:
+        from .falsify import rerun_scenario
+        if args.run_id is None or args.scenario is not None or args.campaign is not None:
+            print("odosil run: give either SCENARIO, --campaign FILE with --run-id ID, or "
+                  "--falsify DIR with --run-id ID", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        sc = load_scenario(rerun_scenario(args.falsify, args.run_id))
+        rerun = f"odosil run --falsify {args.falsify} --run-id {args.run_id} --out DIR"
+    elif args.campaign is not None or args.run_id is not None:
         from .campaign import find_run, load_campaign
         if args.campaign is None or args.run_id is None or args.scenario is not None:
             print("odosil run: give either SCENARIO, or --campaign FILE with --run-id ID",
@@ -35,9 +44,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     result = run_scenario(sc, Path(args.out), progress=progress_stream(args.progress),
                           timeout_s=args.timeout, export_can=args.export_can,
                           transport=args.transport, keep_streams=args.keep_streams,
-                          rerun=(f"odosil run --campaign {args.campaign} --run-id "
-                                 f"{args.run_id} --out DIR" if args.campaign is not None
-                                 else f"odosil run {args.scenario} --out DIR"))
+                          rerun=rerun or (f"odosil run --campaign {args.campaign} --run-id "
+                                          f"{args.run_id} --out DIR" if args.campaign is not None
+                                          else f"odosil run {args.scenario} --out DIR"))
     for r in result["results"]:
         print(f"{sc.name}.{r.get('algorithm', '?')}: {'PASS' if r.get('pass') else 'FAIL'}")
     print(f"{'PASS' if result['pass'] else 'FAIL'}: results in {args.out}")
@@ -110,6 +119,50 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     return campaign_exit_code(summary)
 
 
+def _cmd_falsify(args: argparse.Namespace) -> int:
+    from . import falsify as F
+
+    if args.promote is not None:
+        if args.space is not None or args.budget is not None:
+            print("odosil falsify --promote ID --out DIR: no SPACE and no --budget",
+                  file=sys.stderr)
+            return EXIT_BAD_INPUT
+        manifest = F.promote(args.out, args.promote, name=args.name, reason=args.reason)
+        print(f"promoted {args.promote} to vectors/golden/{manifest['vector']}")
+        return 0
+    if args.space is None or args.budget is None:
+        print("odosil falsify: SPACE and --budget N are required (or --promote ID)",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    for what, value, ok in (("--budget", args.budget, args.budget >= 1),
+                            ("--workers", args.workers, args.workers is None or args.workers >= 1),
+                            ("--timeout", args.timeout, args.timeout is None or args.timeout > 0),
+                            ("--seed", args.seed, args.seed is None or args.seed >= 0)):
+        if not ok:
+            print(f"odosil falsify: {what}: expected a positive number, got {value}",
+                  file=sys.stderr)
+            return EXIT_BAD_INPUT
+    if args.workers is not None and args.scheduler is not None:
+        print("odosil falsify: --workers or --scheduler, not both", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    summary = F.falsify(args.space, Path(args.out), args.budget, workers=args.workers,
+                        scheduler=args.scheduler, timeout_s=args.timeout, resume=args.resume,
+                        seed=args.seed, progress=sys.stderr)
+    c = summary["counts"]
+    print(f"{summary['space']}: {c['runs']} runs ({c['random']} random, {c['guided']} "
+          f"guided), {c['errors']} errors, {c['violating_runs']} violating runs "
+          f"({', '.join(f'{k} {v}' for k, v in c['violations'].items() if v) or 'none'}); "
+          f"best robustness {summary['best']['objective'] if summary['best'] else None}: "
+          f"results in {args.out}")
+    for cx in summary["counterexamples"]:
+        fv = cx.get("first_violation") or {}
+        print(f"  counterexample {cx['id']} ({cx['property']}, found after "
+              f"{cx['found_after_runs']} runs, {cx['shrink_runs']} shrink runs): "
+              f"{cx['scenario']}, first violating cycle {fv.get('cycle')} at t = "
+              f"{fv.get('t_s')} s")
+    return F.exit_code(summary)
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     from .bench import run_benchmarks
 
@@ -165,7 +218,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", metavar="SCENARIO", nargs="?", help="scenario YAML file")
     r.add_argument("--campaign", metavar="FILE",
                    help="re-run one run of this campaign alone (with --run-id)")
-    r.add_argument("--run-id", metavar="ID", help="the run of --campaign to re-run")
+    r.add_argument("--falsify", metavar="DIR",
+                   help="re-run one run of this odosil falsify folder alone (with --run-id)")
+    r.add_argument("--run-id", metavar="ID",
+                   help="the run of --campaign or --falsify to re-run")
     r.add_argument("--out", required=True, metavar="DIR", help="result folder (replaced)")
     r.add_argument("--progress", action="store_true",
                    help="show simulated time on stderr (default: when it is a terminal)")
@@ -223,6 +279,29 @@ def build_parser() -> argparse.ArgumentParser:
                    help="which runs get their own report.html: all, failed (default) or "
                    "none (DIR/report.html has the plots of every run)")
     c.set_defaults(func=_cmd_campaign)
+
+    f = sub.add_parser("falsify", help="search a scenario space for a safe-interval "
+                       "violation (docs/falsification.md)")
+    f.add_argument("space", metavar="SPACE", nargs="?", help="scenario space YAML file "
+                   "(vectors/spaces/)")
+    f.add_argument("--out", required=True, metavar="DIR", help="falsification folder")
+    f.add_argument("--budget", type=int, metavar="N", help="runs of the search (random, "
+                   "then guided), shrinking not counted")
+    f.add_argument("--workers", type=int, metavar="N",
+                   help="local worker processes (default: one per core)")
+    f.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="run on this Dask distributed scheduler instead of local processes")
+    f.add_argument("--timeout", type=float, metavar="SECONDS",
+                   help="wall-clock limit of each run (default: 600)")
+    f.add_argument("--resume", action="store_true",
+                   help="continue the search stored in DIR (same space and seed)")
+    f.add_argument("--seed", type=int, metavar="N", help="search seed (default: the space's)")
+    f.add_argument("--promote", metavar="ID", help="turn counterexample ID of DIR into a "
+                   "golden vector (vectors/golden/NAME/)")
+    f.add_argument("--name", metavar="NAME", help="--promote: the vector's name "
+                   "(default falsify-ID)")
+    f.add_argument("--reason", metavar="TEXT", help="--promote: the blessing's reason")
+    f.set_defaults(func=_cmd_falsify)
 
     b = sub.add_parser("bench", help="measure the bench's speed")
     b.add_argument("names", nargs="*", metavar="NAME", help="benchmarks (default: all)")

@@ -490,21 +490,34 @@ def _serve_main() -> int:
 class LocalEngine:
     name = "local"
 
-    def __init__(self, workers: int):
+    def __init__(self, workers: int, persistent: bool = False):
+        """``persistent``: keep the warm workers from one :meth:`map` to the next (a
+        search that sends its runs batch by batch) until :meth:`close`."""
+        import queue
         self.workers = max(1, workers)
+        self.persistent = persistent
+        self._idle: "queue.SimpleQueue[WarmWorker]" = queue.SimpleQueue()
+        self._started: list[WarmWorker] = []
+
+    def close(self) -> None:
+        """Stop the warm workers kept by a persistent engine."""
+        started, self._started = self._started, []
+        for worker in started:
+            worker.close()
+        import queue
+        self._idle = queue.SimpleQueue()
 
     def map(self, specs: list[dict]) -> Iterator[tuple[dict, dict]]:
         import concurrent.futures as cf
-        import queue
         if not specs:
             return
         fork = can_fork()
-        if fork:
+        if fork and not self._started:
             warm_up()  # once, here: the forked workers start with it done
-        idle: "queue.SimpleQueue[WarmWorker]" = queue.SimpleQueue()
-        started: list[WarmWorker] = []
+        idle = self._idle
+        started = self._started
         stopping = threading.Event()
-        for _ in range(min(self.workers, len(specs))):
+        for _ in range(min(self.workers, len(specs)) - len(started)):
             started.append(WarmWorker(specs[0].get("env") or {}, fork=fork and can_fork()))
             idle.put(started[-1])
 
@@ -533,10 +546,11 @@ class LocalEngine:
             stopping.set()
             pool.shutdown(wait=False, cancel_futures=True)
             kill_live_runs()
+            self._started = []
             raise
         pool.shutdown(wait=True)
-        for worker in started:
-            worker.close()
+        if not self.persistent:
+            self.close()
 
 
 class DaskEngine:
@@ -544,9 +558,11 @@ class DaskEngine:
     campaign writes anything) and disconnects after :meth:`map`."""
     name = "dask"
 
-    def __init__(self, address: str, connect_timeout_s: float = 10.0):
+    def __init__(self, address: str, connect_timeout_s: float = 10.0,
+                 persistent: bool = False):
         from distributed import Client
         self.address = address
+        self.persistent = persistent  # keep the connection until close() (batches)
         try:
             self.client = Client(address, timeout=connect_timeout_s, set_as_default=False)
         except (OSError, TimeoutError) as exc:
@@ -568,18 +584,26 @@ class DaskEngine:
                               "log_tail": repr(exc), "wall_s": None, "pipeline_s": None}
                 yield spec, answer
         finally:
-            client.close()
+            if not self.persistent:
+                client.close()
+
+    def close(self) -> None:
+        self.client.close()
 
 
-def make_engine(workers: int | None, scheduler: str | None) -> Any:
+def make_engine(workers: int | None, scheduler: str | None, persistent: bool = False,
+                command: str = "odosil campaign") -> Any:
+    """The engine of ``--workers``/``--scheduler``; ``persistent``: one that keeps its
+    workers (or its connection) across :meth:`map` calls until its ``close()``."""
     if scheduler:
         if not scheduler.startswith(("tcp://", "tls://", "inproc://", "ucx://", "ws://")):
-            raise InputErrors([InputError("odosil campaign", "--scheduler",
+            raise InputErrors([InputError(command, "--scheduler",
                                           "a scheduler address tcp://HOST:PORT",
                                           repr(scheduler))])
-        return DaskEngine(scheduler)
+        return DaskEngine(scheduler, persistent=persistent)
     from .campaign import default_workers
-    return LocalEngine(workers if workers is not None else default_workers())
+    return LocalEngine(workers if workers is not None else default_workers(),
+                       persistent=persistent)
 
 
 if __name__ == "__main__":

@@ -315,6 +315,36 @@ def _initialisation_cycles(trace: dict[str, np.ndarray], algorithm: str, n: int)
     return np.cumprod(flagged).astype(bool)  # only the leading run counts
 
 
+def interval_cycles(trace: dict[str, Any], algorithm: str) -> dict[str, dict[str, np.ndarray]]:
+    """The cycles, truth and edges that the two containment figures of :func:`score_run`
+    count, per interval, as whole arrays: ``{"distance": {...}, "speed": {...}}``, each
+    with ``cycle`` (indices into the trace), ``lo``, ``truth``, ``hi`` (and ``est``).
+
+    Distance (``interval.containment``): every cycle, the truth and the interval since the
+    last reset (:func:`distance_since_reset`). Speed (``speed.interval_containment``): the
+    cycles after the initialisation ones (MODE_NO_MOTION_DATA at power-up), v_true
+    against [v_min, v_max]. A cycle is contained exactly when ``lo <= truth <= hi``
+    (:func:`contained`), as score_run counts it."""
+    rel = distance_since_reset(trace, algorithm)
+    n = rel["d_true"].size
+    p = f"{algorithm}."
+    v_true = _array(trace, "v_true_mps", n)
+    v = {k: _array(trace, p + k, n) for k in ("v_est_mps", "v_min_mps", "v_max_mps")}
+    scored = ~_initialisation_cycles(trace, algorithm, n)
+    return {
+        "distance": {"cycle": np.arange(n), "lo": rel["d_min"], "truth": rel["d_true"],
+                     "hi": rel["d_max"], "est": rel["d_est"]},
+        "speed": {"cycle": np.flatnonzero(scored), "lo": v["v_min_mps"][scored],
+                  "truth": v_true[scored], "hi": v["v_max_mps"][scored],
+                  "est": v["v_est_mps"][scored]},
+    }
+
+
+def contained(lo: np.ndarray, truth: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Per cycle, whether the truth lies in [lo, hi] (False where any is NaN)."""
+    return (lo <= truth) & (truth <= hi)
+
+
 # Rows scored at once: score_run's memory does not grow with the run's length (a trace
 # of memory-mapped or lazily read columns is read CHUNK rows at a time). A run of at most
 # CHUNK cycles is scored in one piece.
@@ -464,14 +494,14 @@ def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> di
             allowed_v = allowed_speed_error_kmh(np.abs(v_true) * KMH_PER_MPS)
             ratio_v = np.abs(e_v_kmh) / allowed_v
             outside_v = ~(ratio_v <= 1.0) & ~init  # not computable counts as outside
-            v_contained = (v_min <= v_true) & (v_true <= v_max)
+            v_contained = contained(v_min, v_true, v_max)
             scored_v = ~init
 
             # Distance, §5.3.1.1
             e_d = rel_est - d_true
             allowed_d = allowed_distance_error_m(rel_s)
             ratio_d = np.abs(e_d) / allowed_d
-            d_contained = (rel_min <= d_true) & (d_true <= rel_max)
+            d_contained = contained(rel_min, d_true, rel_max)
             halfwidth = np.maximum(rel_max - rel_est, rel_est - rel_min)
             ratio_hw = halfwidth / allowed_d
 
