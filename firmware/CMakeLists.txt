@@ -54,6 +54,14 @@ target_compile_definitions(odosil-fw-runner PRIVATE
   "ODO_COMPILER=\"gcc ${CMAKE_C_COMPILER_VERSION}\""
   "ODO_CORE_FLAGS=\"${ODO_CORE_FLAGS_STR}\"")
 
+# Test only: a defect planted in the SIL runner (not the core) for the test that
+# `odosil falsify` finds it (tests/harness/test_falsify.py builds it in a folder of
+# its own); it shows in the flags that odosil-fw-runner --version reports.
+option(ODO_TEST_PLANTED_DEFECT "test only: narrow the INS/GIT distance interval in the runner" OFF)
+if(ODO_TEST_PLANTED_DEFECT)
+  target_compile_definitions(odosil-fw-runner PRIVATE ODO_TEST_PLANTED_DEFECT=1)
+endif()
+
 # ---- static checks of the core ----
 find_program(CPPCHECK cppcheck)
 set(ODO_MISRA_ADDON /usr/lib/x86_64-linux-gnu/cppcheck/addons/misra.py)

@@ -24,6 +24,28 @@
 #ifndef ODO_CORE_FLAGS
 #define ODO_CORE_FLAGS "unknown"
 #endif
+#ifdef ODO_TEST_PLANTED_DEFECT
+/* Test only (CMake -DODO_TEST_PLANTED_DEFECT=ON, never a product build; it shows in the
+ * flags of --version): a defect planted in the runner, after odo_step and before the
+ * reports are written, for the test that odosil falsify finds it (tests/harness/
+ * test_falsify.py, in a build folder of its own). Once a balise has been passed and
+ * while |v_est| > 60 m/s, the INS/GIT distance interval is narrowed to d_est +/- 1 mm:
+ * rare in hand-written cases (216 km/h after a balise), easy for a search. The
+ * firmware core is not changed. */
+#define ODO_PLANTED_FLAGS " -DODO_TEST_PLANTED_DEFECT=1 (runner: INS/GIT distance interval d_est +/- 1 mm after a balise above 60 m/s)"
+static void planted_defect(const odo_state_t *st, odo_output_t *o)
+{
+    odo_report_t *r = &o->report[ODO_ALGO_INS_GIT];
+    const float v = (r->v_est_mps < 0.0f) ? -r->v_est_mps : r->v_est_mps;
+    if (st->ins.have_ref && (v > 60.0f))
+    {
+        r->d_min_um = r->d_est_um - 1000;
+        r->d_max_um = r->d_est_um + 1000;
+    }
+}
+#else
+#define ODO_PLANTED_FLAGS ""
+#endif
 
 #define LOG_HEADER_BYTES 28
 #define LOG_MAGIC 0xEDA1DA01U
@@ -308,7 +330,7 @@ int main(int argc, char **argv)
     {
         if (strcmp(argv[i], "--version") == 0)
         {
-            printf("{\"firmware\":\"%s\",\"compiler\":\"%s\",\"flags\":\"%s\"}\n", ODO_VERSION_STRING, ODO_COMPILER, ODO_CORE_FLAGS);
+            printf("{\"firmware\":\"%s\",\"compiler\":\"%s\",\"flags\":\"%s\"}\n", ODO_VERSION_STRING, ODO_COMPILER, ODO_CORE_FLAGS ODO_PLANTED_FLAGS);
             return 0;
         }
         else if ((i + 1 < argc) && strcmp(argv[i], "--params") == 0) params_path = argv[++i];
@@ -461,6 +483,9 @@ int main(int argc, char **argv)
             {
                 odo_sil_set_timer_us(timer_of(tstart, tick.t_ns));
                 (void)odo_step(&st, &o);
+#ifdef ODO_TEST_PLANTED_DEFECT
+                planted_defect(&st, &o);
+#endif
                 if ((publish_report(out, &outnum, &tick, &o.report[ODO_ALGO_SCMT], "scmt", "ODOSIL_REPORT_SCMT") != 0) ||
                     (publish_report(out, &outnum, &tick, &o.report[ODO_ALGO_INS_GIT], "ins_git", "ODOSIL_REPORT_INS_GIT") != 0) ||
                     (publish_tx(out, &outnum, tick.t_ns) != 0))
