@@ -21,6 +21,7 @@ outputs (``summary.json``, ``report.html``) come from the store alone (report.py
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import math
@@ -56,9 +57,16 @@ def sampler_seed(seed: int, number: int) -> int:
 def _optuna():
     import optuna
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
-    warnings.filterwarnings("ignore", category=FutureWarning, module="optuna")
     return optuna
+
+
+@contextlib.contextmanager
+def _quiet(optuna):
+    """Optuna's experimental-feature warnings (multivariate, group TPE) not shown: they
+    are not about this use."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        yield
 
 
 def file_sha256(path: Path) -> str:
@@ -80,6 +88,11 @@ class Search:
         self.algorithms = list(space["firmware"]["algorithms"])
         self.which = space["search"]["objective"]
         check_replaceable(self.out, MARKER)
+        if runner is None:  # a bench that is not built fails here, not in every run
+            from .. import paths
+            paths.binary(paths.PLANT)
+            paths.binary(paths.FW_RUNNER)
+            paths.lcmtypes_python_dir()
         if resume and not (self.out / MARKER).is_file():
             resume = False  # nothing to resume: a fresh search
         self.out.mkdir(parents=True, exist_ok=True)
@@ -249,24 +262,27 @@ class Search:
         return out
 
     def ask(self, number: int, n_random: int, history: list[Any]) -> dict:
+        """Trial ``number``: a study rebuilt from ``history``, its sampler seeded from
+        (search seed, number), asked once; the point's scenario built define-by-run."""
         optuna = _optuna()
         from optuna.distributions import distribution_to_json
         seed = sampler_seed(self.seed, number)
-        if number < n_random:
-            sampler = optuna.samplers.RandomSampler(seed=seed)
-            phase = "random"
-        else:
-            sampler = optuna.samplers.TPESampler(
-                seed=seed, n_startup_trials=0, multivariate=True, group=True,
-                n_ei_candidates=self.space["search"]["tpe_candidates"])
-            phase = "guided"
-        study = optuna.create_study(direction="minimize", sampler=sampler)
-        if phase == "guided" and history:
-            study.add_trials(history)
-        trial = study.ask()
         rid = run_id(number)
         run_seed = derive_seed(self.seed, rid)
-        sc = build_scenario(self.space, trial, f"{self.space.name}-{rid}", run_seed)
+        with _quiet(optuna):
+            if number < n_random:
+                sampler = optuna.samplers.RandomSampler(seed=seed)
+                phase = "random"
+            else:
+                sampler = optuna.samplers.TPESampler(
+                    seed=seed, n_startup_trials=0, multivariate=True, group=True,
+                    n_ei_candidates=self.space["search"]["tpe_candidates"])
+                phase = "guided"
+            study = optuna.create_study(direction="minimize", sampler=sampler)
+            if phase == "guided" and history:
+                study.add_trials(history)
+            trial = study.ask()
+            sc = build_scenario(self.space, trial, f"{self.space.name}-{rid}", run_seed)
         return {"id": rid, "number": number, "phase": phase, "sampler_seed": seed,
                 "params": dict(trial.params),
                 "distributions": {k: distribution_to_json(v)

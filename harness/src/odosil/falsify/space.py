@@ -403,7 +403,9 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     scale = limit / total if total > limit else 1.0
     for ph in phases:
         if "duration_s" in ph["until"]:
-            ph["until"]["duration_s"] = _r(ph["until"]["duration_s"] * scale, 4)
+            # to the ms below: the phases never add up to more than the bound
+            ph["until"]["duration_s"] = max(0.001, math.floor(
+                ph["until"]["duration_s"] * scale * 1000.0) / 1000.0)
     drive_s = sum(ph["until"].get("duration_s", 0.0) for ph in phases)
     max_s = math.ceil(drive_s + reversals * STOP_ALLOWANCE_S + 10.0)
     sc["max_duration_s"] = float(max_s)
@@ -525,8 +527,10 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
              and not (k.startswith("gnss:") and not gnss_fitted)]
     faults = []
     for k in range(d.i("faults.count", fl["count"]) if kinds else 0):
-        sensor, _, kind = d.c(f"faults.f{k}.kind", kinds).partition(":") \
-            if len(kinds) > 1 else kinds[0].partition(":")
+        # the choices differ with the radar and GNSS fitted: one parameter per set
+        fitted = f"{'r' if radar_fitted else ''}{'g' if gnss_fitted else ''}"
+        sensor, _, kind = d.c(f"faults.f{k}.kind{'.' + fitted if fitted else ''}",
+                              kinds).partition(":")
         start = _r(d.f(f"faults.f{k}.from_s", [0.0, end_s]), 4)
         length = d.f(f"faults.f{k}.window_s", fl["window_s"])
         fault: dict[str, Any] = {"sensor": sensor, "kind": kind, "from_s": start,
