@@ -14,7 +14,8 @@ shrink:
   budget: 24               # runs per counterexample
 
 bounds:
-  max_drive_s: 90          # the phases' durations add up to at most this
+  max_drive_s: 240         # the phases' durations add up to at most this (minutes of
+                           # traction on low adhesion: the first class of issue #15)
 
 vehicle:
   presets: [hs-bobo]
@@ -26,7 +27,13 @@ driver:
   initial_speed_kmh: [0, 350]
   phases: [1, 5]
   modes: [traction, cruise, coast, brake, emergency, hold, reversal]
-  duration_s: [2, 40]
+  # `reversal` (the cab's direction handle: brake to rest, flip; the run then starts in
+  # the middle of a track twice as long, driver.initial_position_m) is drawn only where
+  # this odosil's scenario schema has it: the driver direction of issue #15 is on another
+  # branch. Until it is merged, `skip` leaves reversal out of the points (`refuse` would
+  # stop the space from loading); once merged, nothing here needs to change.
+  unsupported_modes: skip
+  duration_s: [2, 120]
   effort: [0.05, 1.0]
   demand: [0.05, 1.0]
 

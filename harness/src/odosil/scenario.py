@@ -961,8 +961,23 @@ def reference_markdown() -> str:
         *_table(VEHICLE, ""),
         "",
         *_campaign_reference(),
+        *_space_reference(),
     ]
     return "\n".join(lines)
+
+
+def _space_reference() -> list[str]:
+    from .falsify.space import SPACE  # the space module builds on this one
+    return [
+        "## Space keys (`odosil falsify SPACE`)",
+        "",
+        "A scenario space (`vectors/spaces/*.yaml`) declares ranges `[lo, hi]` (`lo == hi`:",
+        "fixed), choices, counts and shares; every point is a scenario the schema above",
+        "accepts (see `docs/falsification.md` and `harness/src/odosil/falsify/space.py`).",
+        "",
+        *_table(SPACE, ""),
+        "",
+    ]
 
 
 def _campaign_reference() -> list[str]:

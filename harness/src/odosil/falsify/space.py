@@ -120,6 +120,11 @@ SPACE = Field("map", "a scenario space", fields={
                        + " (`reversal`: to standstill, then the direction handle flipped)",
                        list(GRAMMAR_MODES), item=Field("str", "a mode", choices=GRAMMAR_MODES),
                        min_items=1, unique=True),
+        "unsupported_modes": Field("str", "a mode of `modes` that this odosil's scenario "
+                                   "schema does not accept (`reversal` before the driver "
+                                   "direction is merged): `refuse` (the space does not load) "
+                                   "or `skip` (it is not drawn)", "refuse",
+                                   choices=("refuse", "skip")),
         "duration_s": _range("duration of a phase (all but reversal end by duration)",
                              [2.0, 40.0], minimum=0),
         "effort": _range("traction effort", [0.05, 1.0], minimum=0, maximum=1),
@@ -305,10 +310,17 @@ def load_space(path: str | Path) -> Space:
             v.problem(f"vehicle.presets[{i}]", "one of " + ", ".join(preset_names()),
                       describe(p))
     if "reversal" in data["driver"]["modes"] and not schema_has_reversal():
-        v.problem("driver.modes", "phase modes the scenario schema accepts: this odosil's "
-                  "scenario schema has no `reversal` driver phase yet (the driver-direction "
-                  "change of issue #15 is not merged); remove `reversal` from driver.modes "
-                  "or use an odosil that has it", "reversal")
+        if data["driver"]["unsupported_modes"] == "skip":
+            data["driver"]["modes"] = [m for m in data["driver"]["modes"] if m != "reversal"]
+            if not data["driver"]["modes"]:
+                v.problem("driver.modes", "at least one mode this odosil's scenario schema "
+                          "accepts (it has no `reversal` driver phase yet)", "[reversal]")
+        else:
+            v.problem("driver.modes", "phase modes the scenario schema accepts: this odosil's "
+                      "scenario schema has no `reversal` driver phase yet (the driver-direction "
+                      "change of issue #15 is not merged); remove `reversal` from driver.modes, "
+                      "set driver.unsupported_modes: skip, or use an odosil that has it",
+                      "reversal")
     if v.problems:
         raise InputErrors(v.problems)
     return Space(path, data)
@@ -411,7 +423,11 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     sc["max_duration_s"] = float(max_s)
     v0_mps = v0 / 3.6
     reach_m = v0_mps * max_s + 0.5 * A_BOUND_MPS2 * max_s ** 2
-    length_m = float(min(1e7, math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0))
+    # A run with a reversal may go back as far as forward: it starts in the middle of a
+    # track twice as long (driver.initial_position_m, the origin of its zones and balises).
+    origin = float(min(5e6, math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0)) \
+        if reversals else 0.0
+    length_m = float(min(1e7, origin + math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0))
 
     # train
     train = {"trailing_mass_kg": _r(d.f("train.trailing_mass_kg",
@@ -431,7 +447,7 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     for k in range(d.i("adhesion.zones", a["zones"])):
         model = d.c(f"adhesion.z{k}.model{'3d' if full3d else ''}", models)
         mu = _r(d.f(f"adhesion.z{k}.mu", a["mu"]), 3)
-        z: dict[str, Any] = {"from_m": _r(pos, 7)}
+        z: dict[str, Any] = {"from_m": _r(origin + pos, 7) if k else 0.0}
         if model == "polach":
             z["mu"] = mu
         elif model == "energy":
@@ -447,7 +463,7 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     grads = []
     pos = 0.0
     for k in range(d.i("gradient.zones", g["zones"])):
-        grads.append({"from_m": _r(pos, 7),
+        grads.append({"from_m": _r(origin + pos, 7) if k else 0.0,
                       "permille": _r(d.f(f"gradient.z{k}.permille", g["permille"]), 3)})
         pos += d.f(f"gradient.z{k}.stretch_m", g["stretch_m"])
     track: dict[str, Any] = {"length_m": length_m, "gradient": grads,
@@ -461,7 +477,7 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         cant = _r(d.f("curves.cant_mm", c["cant_mm"]), 3)
         lc = _r(d.f("curves.clothoid_m", c["clothoid_m"]), 4)
         lr = _r(d.f("curves.circular_m", c["circular_m"]), 4)
-        l0 = _r(d.f("curves.straight_m", c["straight_m"]), 4)
+        l0 = _r(origin + d.f("curves.straight_m", c["straight_m"]), 4)
         used = (l0 if l0 > 0 else 0.0) + 2 * lc + lr
         elems = ([{"kind": "straight", "length_m": l0}] if l0 > 0 else []) + [
             {"kind": "clothoid", "length_m": lc, "radius_m": radius, "cant_mm": cant},
@@ -478,12 +494,16 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         spacing = d.f("balises.spacing_m", b["spacing_m"])
         first = d.f("balises.first_m", b["first_m"])
         acc = _r(d.f("balises.accuracy_m", b["accuracy_m"]), 3)
-        reach = min(length_m - 1.0, v0_mps * max_s + 0.5 * A_BOUND_MPS2 * max_s ** 2)
-        bal, p, gid = [], first, 1
-        while p < reach and len(bal) < 2000:
-            bal.append({"position_m": _r(p, 9), "group_id": gid, "accuracy_m": acc})
-            p += spacing
-            gid = gid % 65535 + 1
+        reach = min(length_m - 1.0, origin + reach_m)
+        # forward of the start; behind it too where the train may go back (a reversal)
+        ahead = [origin + first + k * spacing for k in range(2000)
+                 if origin + first + k * spacing < reach]
+        behind = [origin - first - k * spacing for k in range(2000)
+                  if origin and origin - first - k * spacing > 1.0]
+        behind = behind[:1000]
+        positions = sorted(behind) + ahead[:2000 - len(behind)]
+        bal = [{"position_m": _r(p, 9), "group_id": i % 65535 + 1, "accuracy_m": acc}
+               for i, p in enumerate(positions)]
         if bal:
             track["balises"] = bal
 
@@ -512,7 +532,7 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         sensors["radar"] = radar
         surf, pos = [], 0.0
         for k in range(d.i("radar.surface_zones", r["surface_zones"])):
-            surf.append({"from_m": _r(pos, 7),
+            surf.append({"from_m": _r(origin + pos, 7) if k else 0.0,
                          "surface": d.c(f"radar.z{k}.surface", r["surfaces"])})
             pos += d.f(f"radar.z{k}.stretch_m", a["stretch_m"])
         track["radar_surface"] = [z for z in surf if z["from_m"] < length_m]
@@ -569,6 +589,9 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         sensors["can"] = {"faults": can}
     sc["track"] = track
     sc["driver"] = {"initial_speed_kmh": v0, "phases": phases}
+    if origin:
+        sc["driver"] = {"initial_speed_kmh": v0, "initial_position_m": origin,
+                        "phases": phases}
     sc["sensors"] = sensors
 
     # wheels: configured diameter and tolerance, true diameters inside the tolerance
