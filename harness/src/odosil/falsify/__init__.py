@@ -201,7 +201,7 @@ def promote(folder: str | Path, cx_id: str, name: str | None = None,
             reason: str | None = None, date: str | None = None) -> dict:
     """Counterexample ``cx_id`` of ``folder`` as the golden vector ``vectors/golden/NAME``
     (vectors.bless); returns its manifest."""
-    from .. import vectors
+    from .. import paths, vectors
     folder = Path(folder)
     src = folder / "counterexamples" / f"{cx_id}.yaml"
     if not src.is_file():
@@ -215,6 +215,15 @@ def promote(folder: str | Path, cx_id: str, name: str | None = None,
     if not NAME_RE.fullmatch(name):
         raise InputErrors([InputError("odosil falsify --promote", "--name",
                                       "a vector name of letters, digits and _.-", repr(name))])
+    flags = str(vectors.runner_identity().get("flags", ""))
+    if "-DODO_TEST_" in flags:
+        # a golden vector records the firmware's reports: never a test-only build's
+        raise InputErrors([InputError("odosil falsify --promote", "ODOSIL_BUILD_DIR",
+                                      "a product build of odosil-fw-runner (the vector "
+                                      "records its reports)",
+                                      f"a test-only build ({paths.build_dir()}: flags "
+                                      + " ".join(f for f in flags.split()
+                                                 if f.startswith("-DODO_TEST_")) + ")")])
     target = vectors.golden_dir() / name
     if target.exists():
         raise InputErrors([InputError(str(target), "", "a vector name not yet used "
