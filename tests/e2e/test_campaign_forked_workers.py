@@ -113,3 +113,43 @@ def test_forked_workers_die_with_the_campaign_process(built, tmp_path):
             proc.kill()
             proc.wait()
         proc.stdout.close()
+
+
+_SEQUENTIAL = textwrap.dedent("""
+    import json, os, sys
+    from pathlib import Path
+    from odosil import engines
+    from odosil.campaign import load_campaign, run_spec
+    camp = load_campaign(sys.argv[1])
+    runs = Path(sys.argv[2])
+    runs.mkdir(parents=True)
+    spec = run_spec(camp, camp.runs[0], runs, 120.0)
+    engines.warm_up()
+    first = engines.WarmWorker(spec["env"], fork=True)
+    numbers = {first.proc.stdin.fileno(), first.proc.stdout.fileno()}
+    first.close()
+    held = []  # the lowest free descriptor made one of first's: second's log file gets it
+    while True:
+        fd = os.open(os.devnull, os.O_RDONLY)
+        if fd in numbers:
+            os.close(fd)
+            break
+        held.append(fd)
+    second = engines.WarmWorker(spec["env"], fork=True)
+    answer, _ = engines._run_on(second, spec)
+    second.close()
+    print(json.dumps({"status": answer["record"]["status"], "code": second.proc.returncode}))
+""")
+
+
+def test_a_worker_forked_after_another_was_closed_gets_its_own_pipes(built, tmp_path):
+    """A closed worker's pipe numbers are forgotten: a worker forked later (a second
+    campaign or search in the same process, e.g. odosil bench) whose pipes reuse them
+    does not close them at its start (it died with EBADF)."""
+    done = subprocess.run([sys.executable, "-c", _SEQUENTIAL, str(_campaign(tmp_path)),
+                           str(tmp_path / "runs")], capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "Bad file descriptor" not in done.stderr and "Traceback" not in done.stderr
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    assert out == {"status": "passed", "code": 0}, out

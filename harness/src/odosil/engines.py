@@ -182,6 +182,9 @@ class WarmWorker:
         """End of input: the worker exits after its run in progress."""
         try:
             if self.proc.stdin is not None:
+                if not self.proc.stdin.closed:
+                    # its number is free once closed: a later worker's pipe may get it
+                    _PARENT_FDS.discard(self.proc.stdin.fileno())
                 self.proc.stdin.close()
             self.proc.wait(timeout=30)
         except (OSError, subprocess.TimeoutExpired):
