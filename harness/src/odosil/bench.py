@@ -472,6 +472,19 @@ def _campaign_load(ctx: BenchContext) -> tuple[float, str]:
     return _campaign_figures(ctx)["w1"]["load_1min"], "runnable processes"
 
 
+def machine() -> dict:
+    """The CPU model (/proc/cpuinfo), core count and load averages of this machine."""
+    model = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name") and ":" in line:
+                model = " ".join(line.split(":", 1)[1].split())
+                break
+    except OSError:
+        pass
+    return {"cpu_model": model, "cores": os.cpu_count(), "load_avg": list(os.getloadavg())}
+
+
 def run_benchmarks(names: list[str] | None, out: Path) -> dict:
     # A group name (``transport``) selects every ``transport.*`` benchmark.
     chosen = [m for n in (names or list(REGISTRY))
@@ -482,6 +495,9 @@ def run_benchmarks(names: list[str] | None, out: Path) -> dict:
         raise InputErrors([InputError("odosil bench", n, "one of " + ", ".join(REGISTRY),
                                       "an unknown benchmark") for n in unknown])
     figures: dict[str, dict] = {}
+    before = machine()
+    print(f"# {before['cpu_model']}, {before['cores']} cores, load "
+          + " ".join(f"{x:.2f}" for x in before["load_avg"]), flush=True)
     with tempfile.TemporaryDirectory(prefix="odosil-bench-") as scratch:
         ctx = BenchContext(Path(scratch))
         for name in chosen:
@@ -489,10 +505,13 @@ def run_benchmarks(names: list[str] | None, out: Path) -> dict:
             value, unit = fn(ctx)
             figures[name] = {"value": value, "unit": unit, "what": doc}
             print(f"{name}: {value:.6g} {unit}", flush=True)
-    data = {"odosil_version": __version__, "versions": tool_versions(), "figures": figures}
+    data = {"odosil_version": __version__, "versions": tool_versions(),
+            "machine": {**before, "load_avg_after": list(os.getloadavg())},
+            "figures": figures}
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
     return data
 
 
 from . import bench_transport  # noqa: E402,F401  (registers transport.*)
+from . import bench_falsify  # noqa: E402,F401  (registers falsify.*)
