@@ -24,6 +24,10 @@
 #define ODO_CFG_CREEP_REL            0.015f /**< creep allowance of a credible (adhering) axle, relative */
 #define ODO_CFG_ACC_UNC_IMU_MPS2     0.35f  /**< accelerometer uncertainty in dead reckoning (gradient change, bias) */
 #define ODO_CFG_ACC_UNC_NOIMU_MPS2   1.2f   /**< acceleration uncertainty without accelerometer */
+#define ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2 0.39f /**< gravity along the steepest gradient of the specification,
+                                                      40 permille [m/s^2] */
+#define ODO_CFG_SLIDE_DECEL_MIN_MPS2 0.2f   /**< least deceleration of a train sliding on locked wheels: the lowest
+                                                 adhesion of the specification, mu 0.02 [m/s^2] */
 #define ODO_CFG_ACC_OFFSET_MAX_MPS2  0.9f   /**< largest accelerometer offset before it is calibrated: gravity on
                                                  the steepest gradient (40 permille: 0.39) and the turn-on bias
                                                  of the fitted IMU class (0.5) [m/s^2] */

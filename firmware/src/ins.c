@@ -192,6 +192,10 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->extra_um = 0;
     s->creep_v_mps = 0.0f;
     s->creep_um = 0;
+    s->v_wheel_last_mps = 0.0f;
+    s->still_excess_mps = 0.0f;
+    s->still_a_mps2 = 0.0f;
+    s->still_us = 0U;
     s->mode = ODO_MODE_NO_MOTION_DATA;
     s->status = 0U;
     return ODO_OK;
@@ -459,14 +463,23 @@ static float ins_accel_var(const ins_state_t *s)
 }
 
 /* Wheel i: credible axle, gated update of z = v / (1 + k_i). */
-static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_t *st)
+static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
 {
     const git_meas_t *m = &in->axle[i];
     const ins_params_t *q = &s->prm;
     const uint32_t ki = INS_K0 + i;
     bool used = false;
     bool cand = m->measured && m->fresh && ((m->status & (INS_F_BAD | ODO_SS_TACHO_STANDSTILL)) == 0U);
-    if (cand && m->accel_valid && in->imu_ok && (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
+    /* The wheel's acceleration against the INS's, while the INS's is one a train can have
+       (ODO_CFG_ADHESION_ACCEL_MPS2 and gravity on the steepest gradient). Beyond that it is
+       the INS that is wrong (a pitch that drifted: a gyro bias not yet seen at rest, a start
+       in motion), and it cannot judge a wheel: the speed gates still do. Without this every
+       wheel was implausible, and the wheels that would have corrected the pitch were refused
+       for good: from 216 km/h with a brake held, the INS acceleration ran from -0.8 to
+       +3.9 m/s^2 and its speed to 230 m/s. */
+    if (cand && m->accel_valid && in->imu_ok &&
+        (algo_absf(s->a) <= (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
+        (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
     {
         cand = false;
         *st |= ODO_SS_TACHO_ACCEL_IMPL;
@@ -485,7 +498,14 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
            the phase is that of the last measured acceleration). Refusing is the safe side:
            the interval keeps growing until a credible aid comes. */
         const float phase = s->a_hold * s->v; /* < 0: braking, > 0: traction */
-        const float tol = in->imu_ok ? (q->gate_sigma * sig) : sig;
+        /* the wheel's own scale error is part of what it may read off the train's speed:
+           within its bound by construction (the tolerance and the estimate, or interval_sigma
+           of its balise calibration), as in the interval (a wheel 13 % larger than
+           configured, tolerance 16 %, was taken as sliding from the first cycles on) */
+        const float k_box = tol_d + algo_absf(s->k[i]);
+        const float k_cal = q->interval_sigma * ins_sqrt_upper(s->P[ki][ki]);
+        const float k_b = (k_cal < k_box) ? k_cal : k_box;
+        const float tol = (in->imu_ok ? (q->gate_sigma * sig) : sig) + (algo_absf(pred) * k_b);
         if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
             (((phase < 0.0f) && ((nu * (float)m->dir) < -tol)) || ((phase > 0.0f) && ((nu * (float)m->dir) > tol))))
         {
@@ -502,11 +522,14 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
         const float nu = m->v_mps - pred;
         h[INS_V] = inv;
         h[ki] = -pred * inv;
-        if (((s->a_hold * s->v) > 0.0f) && (s->recover[i] < ODO_CFG_RECOVER_STEPS))
+        if (s->recover[i] < ODO_CFG_RECOVER_STEPS)
         {
-            /* traction: a wheel that slipped is re-adopted only after ODO_CFG_RECOVER_STEPS
-               cycles in a row inside the gate (creep in low adhesion passes the gate now and
-               then; each single pass taken would pull the distance and the wheel's scale) */
+            /* a wheel that slipped or slid, or was still while the train was not taken to be
+               at rest (locked), is re-adopted only after ODO_CFG_RECOVER_STEPS cycles in a row
+               inside the gate: creep in low adhesion passes the gate now and then, and each
+               single pass taken would pull the distance and the wheel's scale; a locked wheel's
+               first edge after a slide read 0.0007 m/s against a train at 0.23 m/s and, taken,
+               closed the speed interval around 0 */
             const float sv = ins_innov_var(s, h, sig * sig);
             if ((nu * nu) <= ((q->gate_sigma * q->gate_sigma) * sv))
             {
@@ -521,6 +544,10 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, uint32_
                4 min: k0 reached -10 % against a tolerance of 1 %, the speed 9 % low inside a
                narrow interval); they are calibrated by balise pairs only (ins_balise) */
             used = ins_update_consider(s, h, nu, sig * sig, q->gate_sigma, INS_SCALES_MASK);
+            if (used)
+            {
+                s->v_wheel_last_mps = algo_absf(m->v_mps);
+            }
         }
         if ((!used) && cand)
         {
@@ -700,6 +727,45 @@ static void ins_scale_split(const ins_state_t *s, const ins_scale_bounds_t *b, u
     *det = (algo_absf(c_m - (c_h * r)) * bm) + (algo_absf(c_h) * bh);
 }
 
+/* Still wheels are rest when they were used down to about rest (the last wheel measurement
+   taken was within the still axles' rest bound). Wheels lost at speed (a slide, a wheel
+   acceleration the accelerometer refused) and then still may be locked on a sliding train,
+   which an acceleration test cannot tell from rest before the pitch is known (a constant
+   deceleration reads as a gradient). Rest is then taken once the sliding train's deceleration
+   has ended: the acceleration has changed by at least the least deceleration of a sliding
+   train (ODO_CFG_SLIDE_DECEL_MIN_MPS2) since the wheels became still (a sliding train stops
+   decelerating only by stopping, or by rolling again, and then its wheels turn); or once the
+   dead-reckoned speed interval lies within that rest bound; or once the wheels have been
+   still long enough for a train sliding at that least deceleration to have shed the largest
+   speed the interval admitted when they became still. (A start at 69 km/h, the brake to rest
+   at mu 0.08: locked wheels read as rest at 0.23 m/s, and the interval at rest missed the
+   truth.) */
+static bool ins_rest_plausible(ins_state_t *s, const ins_input_t *in, const odo_params_t *p)
+{
+    bool grow;
+    float lo;
+    float hi;
+    float rest;
+    bool ok;
+    algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &lo, &hi, &grow);
+    rest = (hi > -lo) ? hi : -lo;
+    ok = (s->v_wheel_last_mps <= rest);
+    if (!ok)
+    {
+        const float sd = (s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_V][INS_V])) + s->creep_v_mps;
+        const float excess = algo_absf(s->v) + sd;
+        if (s->still_us == 0U)
+        {
+            s->still_excess_mps = excess;
+            s->still_a_mps2 = s->a;
+        }
+        s->still_us = ((0xFFFFFFFFU - s->still_us) > in->dt_us) ? (s->still_us + in->dt_us) : 0xFFFFFFFFU;
+        ok = (excess <= rest) || (algo_absf(s->a - s->still_a_mps2) >= ODO_CFG_SLIDE_DECEL_MIN_MPS2) ||
+             ((((float)s->still_us * 1.0e-6f) * ODO_CFG_SLIDE_DECEL_MIN_MPS2) >= s->still_excess_mps);
+    }
+    return ok;
+}
+
 odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, odo_report_t *r)
 {
     uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
@@ -756,7 +822,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         ins_propagate(s, in, dt, s->still && all_still, all_still);
         for (i = 0U; i < ODO_TACHO_MAX; i++)
         {
-            if (ins_wheel(s, in, i, &st[i]))
+            if (ins_wheel(s, in, i, p->wheel_diameter_tolerance, &st[i]))
             {
                 used_any = true;
             }
@@ -765,6 +831,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
            with an acceleration consistent with 0 within its own uncertainty (pitch and bias;
            wide only before the pitch is known, e.g. at power-up on a gradient) */
         if (all_still && in->imu_ok &&
+            ins_rest_plausible(s, in, p) &&
             (algo_absf(s->a) < (s->prm.zupt_accel_mps2 +
                                (s->prm.gate_sigma *
                                 ins_sqrt_upper(ins_accel_var(s))))))
@@ -778,6 +845,21 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             }
         }
         s->still = zupt;
+        if (zupt)
+        {
+            s->v_wheel_last_mps = 0.0f;
+            s->still_us = 0U;
+        }
+        else if (all_still)
+        {
+            /* still wheels on a train not taken to be at rest: they may be locked */
+            s->recover[0] = 0U;
+            s->recover[1] = 0U;
+        }
+        else
+        {
+            s->still_us = 0U; /* moving */
+        }
         /* creep: a credible wheel reads the train's speed within ODO_CFG_CREEP_REL (SCMT's
            allowance); the speed carried from it keeps that bias until rest is observed */
         if (zupt)

@@ -2,8 +2,9 @@
 true distance in every cycle of every scenario, and INS/GIT's speed interval the true speed.
 The scenarios of vectors/scenarios/counterexamples/ are the ones that broke it on the
 firmware before issue #15 (each file says how: INS/GIT containment 0.68 with wheel creep
-absorbed as a scale error, 0.002 with wheels worn inside the tolerance); every file there is
-run through `odosil run` and must hold for both algorithms. Marked slow (about 40 s)."""
+absorbed as a scale error, 0.002 with wheels worn inside the tolerance; the falsify-* files
+were found by `odosil falsify` and shrunk, each file says how); every file there is
+run through `odosil run` and must hold for both algorithms. Marked slow (about 60 s)."""
 
 from __future__ import annotations
 

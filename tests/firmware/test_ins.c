@@ -732,6 +732,67 @@ static void test_ins_speed_interval_holds_while_the_carbody_moves_on_its_suspens
     assert_true(ins_rep(&r)->standstill);
 }
 
+/* Requirement: locked wheels on a sliding train are not rest. A train powered up in motion
+   (no stop yet: the pitch and the gyro bias are not known, so a constant deceleration reads
+   like a gradient) brakes; both axles lock at 8 m/s and it slides to rest at 0.7 m/s^2.
+   The zero-velocity update may come only once the deceleration has ended. Before the fix a
+   locked wheel read as rest with the train at 0.23 m/s (falsify run r000001 of the default
+   space, the brake to rest at mu 0.08), and its first edge was taken as the speed. */
+static void test_ins_locked_wheels_on_a_train_sliding_to_rest_are_not_rest(void **s)
+{
+    static rig_t r;
+    static const double LOCKED[2] = {0.0, 0.0};
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.gyro_bias[1] = 0.02;
+    r.v = 12.0;
+    for (int k = 0; k < 500; k++)
+    {
+        rig_cycle(&r, -0.8, ADHERE);
+    }
+    for (int k = 0; k < 1500; k++)
+    {
+        rig_cycle(&r, -0.7, LOCKED);
+    }
+    assert_float_equal(r.v, 0.0, 0.0);
+    for (int k = 0; k < 500; k++)
+    {
+        rig_cycle(&r, 0.0, LOCKED);
+    }
+    assert_true(r.speed_contained);
+    assert_true(r.contained);
+    /* at rest, once the deceleration has ended, the zero-velocity update takes over */
+    assert_true(ins_rep(&r)->standstill);
+}
+
+/* Requirement: a wheel that reads off the train's speed by its diameter error (inside the
+   tolerance) is not a sliding wheel, and a pitch that drifts before any stop does not lock
+   the wheels out. Powered up at 216 km/h (no stop: pitch and gyro bias unknown, the gyro
+   biased by 0.047 rad/s), braking at 0.8 m/s^2 for 50 s, one wheel 13 % larger than the
+   configured 0.884 m, the other 4 % smaller (tolerance 16.3 %). Before the fix both wheels were refused from the
+   first cycles (as sliding, then as implausible against an INS acceleration that drifted to
+   +3.9 m/s^2): the INS ran to 230 m/s and, after a balise, its interval missed the truth
+   (falsify run r000003 of the default space). */
+static void test_ins_holds_a_braking_start_in_motion_on_wheels_larger_than_configured(void **s)
+{
+    static rig_t r;
+    (void)s;
+    rig_init(&r, 1.0018, 0.884f, 0.163f);
+    r.d_true[1] = 0.8485; /* the other wheel 4 % smaller: the axles disagree by 18 % */
+    r.w[1].edge_len_m = PI * r.d_true[1] / (4.0 * 200.0);
+    r.gyro_bias[1] = 0.047;
+    r.v = 60.0;
+    for (int k = 0; k < 5000; k++)
+    {
+        rig_cycle(&r, -0.8, ADHERE);
+    }
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+    /* the wheels carry the speed: within the scale bound of the truth */
+    assert_false(ins_rep(&r)->mode & ODO_MODE_DEAD_RECKONING);
+    assert_float_equal(ins_rep(&r)->v_est_mps, r.v, 0.2 * r.v);
+}
+
 static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels(void **s)
 {
     static rig_t r;
@@ -758,6 +819,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ins_speed_interval_holds_while_the_carbody_moves_on_its_suspension_over_still_wheels),
+        cmocka_unit_test(test_ins_locked_wheels_on_a_train_sliding_to_rest_are_not_rest),
+        cmocka_unit_test(test_ins_holds_a_braking_start_in_motion_on_wheels_larger_than_configured),
         cmocka_unit_test(test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels),
         cmocka_unit_test(test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_balises_calibrate_them),
         cmocka_unit_test(test_ins_tracks_constant_acceleration_closed_form),
