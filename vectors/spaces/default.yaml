@@ -27,11 +27,9 @@ driver:
   initial_speed_kmh: [0, 350]
   phases: [1, 5]
   modes: [traction, cruise, coast, brake, emergency, hold, reversal]
-  # `reversal` (the cab's direction handle: brake to rest, flip; the run then starts in
-  # the middle of a track twice as long, driver.initial_position_m) is drawn only where
-  # this odosil's scenario schema has it: the driver direction of issue #15 is on another
-  # branch. Until it is merged, `skip` leaves reversal out of the points (`refuse` would
-  # stop the space from loading); once merged, nothing here needs to change.
+  # `reversal`: the cab's direction handle (brake to rest, flip); such a run starts in the
+  # middle of a track twice as long (driver.initial_position_m). `skip` would leave out a
+  # mode the scenario schema does not have (every mode here is in it).
   unsupported_modes: skip
   duration_s: [2, 120]
   effort: [0.05, 1.0]
