@@ -37,6 +37,8 @@
 #define ODO_CFG_RECOVER_MIN_MPS      1.0f   /**< an axle is re-adopted in dead reckoning only when it rolls faster; below, only rest (quiet accelerometer) ends it [m/s] */
 #define ODO_CFG_TACHO_DEAD_MIN_MPS   2.0f   /**< the other axle's speed above which a silent tachometer is dead, not at rest [m/s] */
 #define ODO_CFG_STILL_ACCEL_MPS2     0.1f   /**< |corrected accel| below this looks like rest */
+#define ODO_CFG_BTM_DELAY_MAX_US     100000U  /**< a BTM_BALISE frame is received at most this long after the passage
+                                                 (BTM latency and bus queueing; the frame carries no passage time) [us] */
 #define ODO_CFG_V_MAX_MPS            125.0f /**< no train runs faster (450 km/h): the speed bound before any measurement [m/s] */
 #define ODO_CFG_ACCEL_FULL_SCALE     32.7f  /**< accelerometer saturation [m/s^2] (DBC range) */
 

@@ -31,6 +31,12 @@
  */
 #include <stddef.h>
 #include "ins.h"
+
+/* The balise of a step, as ins_carry_report takes it (ins_state_t.bal_event) */
+#define INS_BAL_NONE        0U /**< no balise this step */
+#define INS_BAL_FIRST       1U /**< the first since power-up: nothing to check it against */
+#define INS_BAL_AGREES      2U /**< within the filter's gate from the last balise */
+#define INS_BAL_CONTRADICTS 3U /**< outside it: the balise or the filter is wrong */
 #include "algo.h"
 #include "odo_config.h"
 
@@ -196,6 +202,21 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->still_excess_mps = 0.0f;
     s->still_a_mps2 = 0.0f;
     s->still_us = 0U;
+    s->rep_dmin_um = 0;
+    s->rep_dmax_um = 0;
+    s->rep_vmin_mps = 0.0f;
+    s->rep_vmax_mps = 0.0f;
+    s->rep_valid = false;
+    s->gref_dmin_um = 0;
+    s->gref_dmax_um = 0;
+    s->gref_pos_um = 0;
+    s->gref_acc_m = 0.0f;
+    s->gref_valid = false;
+    s->gref_confirmed = false;
+    s->bal_event = INS_BAL_NONE;
+    s->bal_pos_um = 0;
+    s->bal_acc_m = 0.0f;
+    s->bal_age_us = 0U;
     s->mode = ODO_MODE_NO_MOTION_DATA;
     s->status = 0U;
     return ODO_OK;
@@ -614,9 +635,14 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
     const uint32_t age = (age_us < ODO_CFG_CAN_STALE_US) ? age_us : ODO_CFG_CAN_STALE_US;
     const float moved_um = s->v * (float)age;
     const int64_t pos_um = b->position_um + (int64_t)moved_um;
+    s->bal_event = INS_BAL_FIRST;
+    s->bal_pos_um = b->position_um;
+    s->bal_acc_m = b->accuracy_m;
+    s->bal_age_us = age_us;
     if (s->have_ref)
     {
         float h[INS_N] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, -1.0f, 0.0f, 0.0f};
+        s->bal_event = INS_BAL_AGREES;
         const int64_t dz = (pos_um - s->ref_pos_um) - (s->s_um - s->ref_s_um);
         const float nu = (float)dz * 1.0e-6f;
         const float r = 2.0f * (b->accuracy_m * b->accuracy_m);
@@ -631,6 +657,7 @@ static void ins_balise(ins_state_t *s, const canrx_balise_t *b, uint32_t age_us,
                the distance error grew to 5.7 % of the distance travelled). */
             const float tol2 = p_tol * p_tol;
             *ss |= ODO_SS_BALISE_ERROR;
+            s->bal_event = INS_BAL_CONTRADICTS;
             s->P[INS_S][INS_S] += nu * nu;
             s->P[INS_K0][INS_K0] += tol2;
             s->P[INS_K1][INS_K1] += tol2;
@@ -764,6 +791,149 @@ static bool ins_rest_plausible(ins_state_t *s, const ins_input_t *in, const odo_
              ((((float)s->still_us * 1.0e-6f) * ODO_CFG_SLIDE_DECEL_MIN_MPS2) >= s->still_excess_mps);
     }
     return ok;
+}
+
+/* A distance [m] as whole micrometres rounded down (up), less (plus) the float's own rounding:
+   the carried bounds only ever widen by rounding. */
+static int64_t ins_um_down(float d_m)
+{
+    const float um = d_m * 1.0e6f;
+    return (int64_t)(um - ((algo_absf(um) * 2.4e-7f) + 1.0f)) - 1;
+}
+
+static int64_t ins_um_up(float d_m)
+{
+    const float um = d_m * 1.0e6f;
+    return (int64_t)(um + ((algo_absf(um) * 2.4e-7f) + 1.0f)) + 1;
+}
+
+/* The report by construction. The filter's intervals rest on its covariance, which is right only
+   while its model is (a drifted pitch, a gyro bias beyond its prior, a zero-velocity update that
+   pulls a dead-reckoned distance along its correlation, a delayed balise taken as right: each made
+   the interval miss the truth while it stayed narrow). The report therefore also holds the last
+   report carried over the step by bounds that do not rest on the model:
+   - speed in dead reckoning: every acceleration the raw accelerometer admits, within SCMT's
+     uncalibrated bound (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2: gradient, carbody pitch,
+     bias); without an accelerometer, every acceleration a train can have. A credible wheel, the
+     radar or rest narrow the speed interval as before (those are measurements of now);
+   - distance: the last interval moved by the speed interval over the step (the lower edge can
+     move no faster than the lowest speed, the upper no slower than the highest), or not moved at
+     rest (no edge: less than the edge the last report allows for); only a balise
+     narrows it, and only by what the balise pair bounds: the distance at the reference balise's
+     passage, plus the distance between the two balises, their accuracies, and the motion
+     between passage and step (at most ODO_CFG_BTM_DELAY_MAX_US plus the frame's age);
+   - a balise that contradicts the filter (outside its gate): the filter is moved to it, and the
+     report holds both, the interval carried as if the balise were wrong and the filter's; the
+     window is then taken from the reference balise only (below), never from that one.
+   The report is the union of the filter's interval and the carried one, so it holds the truth
+   whenever either does. */
+static void ins_carry_report(ins_state_t *s, const ins_input_t *in, float dt, bool dead_reckoning,
+                             bool zupt, odo_report_t *r)
+{
+    if (s->measured && s->rep_valid)
+    {
+        float vl;
+        float vh;
+        int64_t dlo;
+        int64_t dhi;
+        if (dead_reckoning)
+        {
+            float a_lo = -(ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2);
+            float a_hi = ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2;
+            if (in->imu_ok)
+            {
+                a_lo = in->f_mps2[0] - (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
+                a_hi = in->f_mps2[0] + (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
+            }
+            vl = s->rep_vmin_mps + (a_lo * dt);
+            vh = s->rep_vmax_mps + (a_hi * dt);
+            /* no train runs faster than ODO_CFG_V_MAX_MPS either way */
+            vl = (vl > -ODO_CFG_V_MAX_MPS) ? vl : -ODO_CFG_V_MAX_MPS;
+            vh = (vh < ODO_CFG_V_MAX_MPS) ? vh : ODO_CFG_V_MAX_MPS;
+            r->v_min_mps = (vl < r->v_min_mps) ? vl : r->v_min_mps;
+            r->v_max_mps = (vh > r->v_max_mps) ? vh : r->v_max_mps;
+        }
+        /* the speed over the step lies within the intervals at both of its ends (linear between) */
+        vl = (s->rep_vmin_mps < r->v_min_mps) ? s->rep_vmin_mps : r->v_min_mps;
+        vh = (s->rep_vmax_mps > r->v_max_mps) ? s->rep_vmax_mps : r->v_max_mps;
+        if (zupt)
+        {
+            /* rest as the wheels see it: no edge, so the train moved less than the edge the last
+               report already allows for */
+            dlo = s->rep_dmin_um;
+            dhi = s->rep_dmax_um;
+        }
+        else
+        {
+            dlo = s->rep_dmin_um + ins_um_down(vl * dt);
+            dhi = s->rep_dmax_um + ins_um_up(vh * dt);
+        }
+        if ((s->bal_event == INS_BAL_AGREES) && s->gref_valid && s->gref_confirmed)
+        {
+            const float since_s = ((float)s->bal_age_us + (float)ODO_CFG_BTM_DELAY_MAX_US) * 1.0e-6f;
+            const float acc = s->gref_acc_m + s->bal_acc_m;
+            const int64_t between = s->bal_pos_um - s->gref_pos_um;
+            const int64_t glo = (s->gref_dmin_um + between) +
+                                ins_um_down(((r->v_min_mps < 0.0f) ? (r->v_min_mps * since_s) : 0.0f) - acc);
+            const int64_t ghi = (s->gref_dmax_um + between) +
+                                ins_um_up(((r->v_max_mps > 0.0f) ? (r->v_max_mps * since_s) : 0.0f) + acc);
+            if ((glo <= dhi) && (ghi >= dlo))
+            {
+                const int64_t filter_um = r->d_max_um - r->d_min_um;
+                dlo = (glo > dlo) ? glo : dlo;
+                dhi = (ghi < dhi) ? ghi : dhi;
+                if ((dhi - dlo) < filter_um)
+                {
+                    /* The filter takes the window as a measurement of its distance where the
+                       window is the narrower (its balise model is relative: a variance that a
+                       contradicted balise opened stayed open for good). */
+                    float h[INS_N] = {1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+                    const int64_t width_um = dhi - dlo;
+                    const int64_t centre_um = ((dlo - s->s_um) + (dhi - s->s_um)) / 2;
+                    const float sig = ((float)width_um * 0.5e-6f) / s->prm.interval_sigma;
+                    const float nu = (float)centre_um * 1.0e-6f;
+                    (void)ins_update(s, h, nu, (sig * sig) + 1.0e-6f, 1.0e6f);
+                }
+            }
+            else
+            {
+                /* the pair contradicts the carried interval: a fault; the carried one is kept */
+                s->status |= ODO_SS_BALISE_ERROR;
+                s->bal_event = INS_BAL_CONTRADICTS;
+            }
+        }
+        r->d_min_um = (dlo < r->d_min_um) ? dlo : r->d_min_um;
+        r->d_max_um = (dhi > r->d_max_um) ? dhi : r->d_max_um;
+    }
+    /* The reference balise: the first, or the first after one that a later balise contradicted
+       before confirming it; confirmed once a later balise agrees with the filter (a late first
+       balise is contradicted by the next and so never confirmed). It stays while balises agree:
+       the positions are the line's, so the window from it does not grow with the balises passed
+       (re-anchored at every balise, each one's accuracy and delay would add up). */
+    if ((s->bal_event != INS_BAL_NONE) && ((!s->gref_valid) || (!s->gref_confirmed)))
+    {
+        if ((s->bal_event == INS_BAL_AGREES) && s->gref_valid)
+        {
+            s->gref_confirmed = true;
+        }
+        else
+        {
+            /* the distance at this balise's passage: the report less the motion since */
+            const float since_s = ((float)s->bal_age_us + (float)ODO_CFG_BTM_DELAY_MAX_US) * 1.0e-6f;
+            s->gref_dmin_um = r->d_min_um - ins_um_up((r->v_max_mps > 0.0f) ? (r->v_max_mps * since_s) : 0.0f);
+            s->gref_dmax_um = r->d_max_um - ins_um_down((r->v_min_mps < 0.0f) ? (r->v_min_mps * since_s) : 0.0f);
+            s->gref_pos_um = s->bal_pos_um;
+            s->gref_acc_m = s->bal_acc_m;
+            s->gref_valid = true;
+            s->gref_confirmed = false;
+        }
+    }
+    s->bal_event = INS_BAL_NONE;
+    s->rep_dmin_um = r->d_min_um;
+    s->rep_dmax_um = r->d_max_um;
+    s->rep_vmin_mps = r->v_min_mps;
+    s->rep_vmax_mps = r->v_max_mps;
+    s->rep_valid = true;
 }
 
 odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, odo_report_t *r)
@@ -987,6 +1157,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     {
         /* the filter's interval */
     }
+    ins_carry_report(s, in, dt, (s->mode & ODO_MODE_DEAD_RECKONING) != 0U, zupt, r);
     r->a_mps2 = s->a;
     r->direction = algo_direction(r->v_est_mps, (uint8_t)ODO_DIR_UNKNOWN);
     r->standstill = all_still && zupt;

@@ -4,7 +4,7 @@ The scenarios of vectors/scenarios/counterexamples/ are the ones that broke it o
 firmware before issue #15 (each file says how: INS/GIT containment 0.68 with wheel creep
 absorbed as a scale error, 0.002 with wheels worn inside the tolerance; the falsify-* files
 were found by `odosil falsify` and shrunk, each file says how); every file there is
-run through `odosil run` and must hold for both algorithms. Marked slow (about 60 s)."""
+run through `odosil run` and must hold for both algorithms. Marked slow (about 2 min)."""
 
 from __future__ import annotations
 
@@ -37,7 +37,10 @@ def results(built, tmp_path_factory):
 
 
 def test_the_counterexamples_of_issue_15_are_kept():
-    assert {"ins-scale-absorbs-slip", "ins-worn-wheels-balises"} <= set(CASES), CASES
+    assert {"ins-scale-absorbs-slip", "ins-worn-wheels-balises",
+            "falsify-braking-start-in-motion-worn-wheels", "falsify-locked-wheels-slide-to-rest",
+            "falsify-zupt-narrows-a-dead-reckoned-distance",
+            "falsify-late-balise-on-a-flooded-bus"} <= set(CASES), CASES
 
 
 @pytest.mark.parametrize("case", CASES)

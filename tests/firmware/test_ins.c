@@ -32,6 +32,7 @@ typedef struct
     int imu;
     uint32_t imu_phase;  /* us since the last IMU frame pair */
     double balise_pos[8];
+    double balise_late_m[8]; /* the balise's frame sent only this far past it (a flooded bus) */
     int n_balise, next_balise;
     int radar;           /* RADAR_SPEED frames at 25 Hz */
     uint32_t radar_quality;
@@ -115,7 +116,8 @@ static void rig_cycle(rig_t *r, double a, const double factor[2])
             }
             fake_push_e2e(0x110U, r->cnt_r++, d, r->t_us);
         }
-        if ((r->next_balise < r->n_balise) && (r->s >= r->balise_pos[r->next_balise]))
+        if ((r->next_balise < r->n_balise) &&
+            (r->s >= (r->balise_pos[r->next_balise] + r->balise_late_m[r->next_balise])))
         {
             fake_balise(r->cnt_b++, (uint16_t)(100 + r->next_balise), r->balise_pos[r->next_balise], 0U, r->t_us);
             r->next_balise++;
@@ -793,6 +795,63 @@ static void test_ins_holds_a_braking_start_in_motion_on_wheels_larger_than_confi
     assert_float_equal(ins_rep(&r)->v_est_mps, r.v, 0.2 * r.v);
 }
 
+/* Requirement: a balise that contradicts the filter is a detected fault, and the interval holds
+   whichever of the two was wrong. Balises every km at 30 m/s; the third one's frame reaches the
+   firmware 100 m late (a flooded bus delayed it; the frame has no passage time). Before the fix
+   the filter was moved to the late balise and its interval missed the truth by about 100 m
+   until the next balise (falsify run r000018: CAN babble, 2.3 s late, -0.42 half-widths). Now
+   the report holds the interval carried as if the balise were wrong too, the fault is flagged,
+   and the next agreeing pair narrows the interval again. */
+/* One run of the late-balise case: balises every km from 500 m, the third one's frame late by
+   late_m; cruise at 30 m/s to 5.6 km. Returns the final interval width [um]. */
+static int64_t late_balise_run(rig_t *r, double late_m, int *flagged)
+{
+    rig_init(r, 0.92, 0.92f, 0.01f);
+    for (int i = 0; i < 6; i++)
+    {
+        r->balise_pos[i] = 500.0 + (1000.0 * (double)i);
+    }
+    r->n_balise = 6;
+    r->balise_late_m[2] = late_m;
+    *flagged = 0;
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(r, 0.0, ADHERE);
+    }
+    while (r->v < 30.0)
+    {
+        rig_cycle(r, 1.0, ADHERE);
+    }
+    while (r->s < 5600.0)
+    {
+        rig_cycle(r, 0.0, ADHERE);
+        if ((ins_rep(r)->sensor_status & ODO_SS_BALISE_ERROR) != 0U)
+        {
+            *flagged = 1;
+        }
+    }
+    return ins_rep(r)->d_max_um - ins_rep(r)->d_min_um;
+}
+
+static void test_ins_interval_holds_when_a_late_balise_contradicts_the_filter(void **s)
+{
+    static rig_t r;
+    int flagged;
+    int64_t nominal_um;
+    int64_t late_um;
+    (void)s;
+    nominal_um = late_balise_run(&r, 0.0, &flagged);
+    assert_true(r.contained);
+    assert_false(flagged);
+    late_um = late_balise_run(&r, 100.0, &flagged);
+    assert_true(r.contained);
+    assert_true(r.speed_contained);
+    assert_true(flagged);
+    /* recovered: two balises after the late one, the interval is as wide as without it
+       (within 10 m) */
+    assert_true(late_um <= (nominal_um + 10000000));
+}
+
 static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels(void **s)
 {
     static rig_t r;
@@ -822,6 +881,7 @@ int main(void)
         cmocka_unit_test(test_ins_locked_wheels_on_a_train_sliding_to_rest_are_not_rest),
         cmocka_unit_test(test_ins_holds_a_braking_start_in_motion_on_wheels_larger_than_configured),
         cmocka_unit_test(test_ins_interval_holds_through_minutes_of_traction_on_creeping_wheels),
+        cmocka_unit_test(test_ins_interval_holds_when_a_late_balise_contradicts_the_filter),
         cmocka_unit_test(test_ins_interval_holds_with_wheels_worn_inside_the_tolerance_and_balises_calibrate_them),
         cmocka_unit_test(test_ins_tracks_constant_acceleration_closed_form),
         cmocka_unit_test(test_ins_removes_g_sin_theta_on_a_gradient),

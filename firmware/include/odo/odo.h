@@ -330,6 +330,22 @@ typedef struct
     float    still_a_mps2;     /**< INS acceleration when the wheels became still without rest taken [m/s^2] */
     uint32_t still_us;         /**< time the wheels have been still without rest taken [us] (saturating) */
     int64_t  creep_um;         /**< deterministic interval allowance of that bias, integrated [um] */
+    /* The report by construction (ins_carry_report): the last report, carried to the next step */
+    int64_t  rep_dmin_um;      /**< d_min of the last report [um] */
+    int64_t  rep_dmax_um;      /**< d_max of the last report [um] */
+    float    rep_vmin_mps;     /**< v_min of the last report [m/s] */
+    float    rep_vmax_mps;     /**< v_max of the last report [m/s] */
+    bool     rep_valid;        /**< a report has been made since power-up */
+    int64_t  gref_dmin_um;     /**< bounds on the true distance at the passage of the reference balise [um] */
+    int64_t  gref_dmax_um;
+    int64_t  gref_pos_um;      /**< the reference balise's position [um] */
+    float    gref_acc_m;       /**< its accuracy [m] */
+    bool     gref_valid;       /**< a reference balise is held */
+    bool     gref_confirmed;   /**< a later balise agreed with the filter since it: later balises narrow the interval from it */
+    uint8_t  bal_event;        /**< balise of this step: INS_BAL_* (ins.c) */
+    int64_t  bal_pos_um;       /**< its position [um] */
+    float    bal_acc_m;        /**< its accuracy [m] */
+    uint32_t bal_age_us;       /**< its frame's age at this step [us] */
     uint32_t mode;
     uint32_t status;
 } ins_state_t;
