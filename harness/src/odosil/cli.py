@@ -53,6 +53,27 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return exit_code(result)
 
 
+def _not_an_lcm_log(path: Path, forced: str | None):
+    """Without --mapping: what is wrong with a recording that is meant to be an LCM log
+    (an ``.lcmlog`` name or ``--format lcmlog``, or no readable file at all), or None
+    when it is another format (which needs --mapping)."""
+    from .errors import InputError
+    from .recordings import format_of
+
+    if not path.is_file():
+        return InputError(path, "", "an existing recording", "no such file")
+    with open(path, "rb") as fh:
+        head = fh.read(4)
+    if format_of(str(path), forced) != "lcmlog" and head:
+        return None
+    with open(path, "rb") as fh:
+        zero = not any(fh.read(1 << 20))
+    got = "an empty file" if not head else head.hex(" ") + \
+        (" (all zero bytes)" if zero else "")
+    return InputError(path, "byte 0", "an LCM log (sync word ed a1 da 01; another "
+                      "format is replayed with --mapping)", got)
+
+
 def _cmd_replay(args: argparse.Namespace) -> int:
     from .replay import exit_code, load_mapping, replay
 
@@ -70,6 +91,9 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                                   timeout_s=args.timeout)
             print(f"{info['cycles']} cycles replayed from {args.recording}: results in {args.out}")
             return 0
+        not_lcm = _not_an_lcm_log(Path(args.recording), args.format)
+        if not_lcm is not None:
+            raise InputErrors([not_lcm])
     if not args.recording or not args.mapping or not args.out:
         print("odosil replay: RECORDING, --mapping and --out are required", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -17,6 +17,7 @@ normalised stream), firmware.params, reports.lcmlog, trace.npz, replay.json and 
 
 from __future__ import annotations
 
+import re
 import shutil
 import struct
 from pathlib import Path
@@ -24,6 +25,7 @@ from typing import Any
 
 from . import lcmtypes, paths
 from .errors import InputError, InputErrors, RunError
+from .recordings import Problem
 from .run import check_replaceable, commit_dir, staging_dir, write_json
 
 # Channels of the live transport and of the runner: never part of the event stream.
@@ -31,6 +33,7 @@ NOT_INPUT_PREFIXES = ("ODOSIL_REPORT_",)
 NOT_INPUT = {"ODOSIL_LOCKSTEP_ACK", "ODOSIL_END", "ODOSIL_PROBE"}
 _T_NS = struct.Struct(">q")
 _SYNC = b"\xed\xa1\xda\x01"
+_PRINTABLE_NAME = re.compile(rb"[\x21-\x7e]{1,256}")
 
 
 def is_lcm_log(path: Path) -> bool:
@@ -46,8 +49,28 @@ def is_input_channel(channel: str) -> bool:
             and not channel.startswith(NOT_INPUT_PREFIXES) and not channel.endswith("_TX"))
 
 
-def normalise_stream(recording: Path, out: Path) -> dict[str, Any]:
+_RUNNER_OFFSET = re.compile(r"byte offset (\d+)")
+
+
+def recording_place(table: list[tuple[int, int]], message: str) -> str | None:
+    """``byte N`` in the recording of the runner's ``byte offset`` in the normalised copy
+    (``table``: (offset in the copy, offset in the recording) of each event kept; events
+    keep their size there), or None."""
+    m = _RUNNER_OFFSET.search(message)
+    if not m or not table:
+        return None
+    at = int(m.group(1))
+    import bisect
+    k = bisect.bisect_right([o for o, _ in table], at) - 1
+    if k < 0:
+        return None
+    return f"byte {table[k][1] + at - table[k][0]}"
+
+
+def normalise_stream(recording: Path, out: Path,
+                     kept_at: list[tuple[int, int]] | None = None) -> dict[str, Any]:
     """Writes the event stream held in ``recording`` to ``out``; returns counts.
+    ``kept_at`` (if given) gets (offset in ``out``, offset in ``recording``) per event.
 
     InputErrors when the recording is not an odosil stream; RunError when the recorded
     acknowledgements show that events are missing.
@@ -61,12 +84,32 @@ def normalise_stream(recording: Path, out: Path) -> dict[str, Any]:
         ev = index_events(Path(recording).read_bytes())
     except OSError as exc:
         raise InputErrors([InputError(recording, "", "an LCM log file", str(exc))])
+    problems = list(ev.problems)
+    for raw in ev.raw_names:
+        if not _PRINTABLE_NAME.fullmatch(raw):
+            sel = ev.of(raw)
+            problems.append(Problem("corrupted", f"byte {int(ev.pos[sel[0]])}",
+                                    f"channel name {raw[:40]!r} is not printable ASCII "
+                                    f"({sel.size} events)", int(sel.size)))
+    if problems:
+        # The runner needs whole cycles in order: a damaged log is refused, every problem
+        # at its byte offset in the recording (a mapping replays what is readable).
+        problems.sort(key=lambda p: int(p.where.split()[1]))
+        raise InputErrors([InputError(recording, p.where, "an intact LCM event (without "
+                                      "--mapping the log is replayed whole or not at all; "
+                                      "--mapping replays what is readable)",
+                                      f"{p.kind}: {p.detail}") for p in problems[:20]] +
+                          ([InputError(recording, "", "at most 20 damaged places shown",
+                                       f"{len(problems) - 20} more")]
+                           if len(problems) > 20 else []))
     w = lcm.EventLog(str(out), "w", overwrite=True)
     counts: dict[str, int] = {}
     per_cycle: list[int] = []     # events of each completed cycle
     acks: dict[int, int] = {}     # cycle -> n_events acknowledged by the runner
     in_cycle = 0
     first = True
+    kept_at = [] if kept_at is None else kept_at
+    out_at = 0
     names = ev.names
     channel = ev.channel.tolist()
     try:
@@ -90,6 +133,8 @@ def normalise_stream(recording: Path, out: Path) -> dict[str, Any]:
                                               "an odosil message (t_ns first)",
                                               f"{len(data)} bytes on {ch}")])
             t_ns = _T_NS.unpack_from(data, 8)[0]
+            kept_at.append((out_at, int(ev.pos[i])))
+            out_at += 28 + int(ev.chlen[i]) + len(data)
             w.write_event(t_ns // 1000, ch, data)
             counts[ch] = counts.get(ch, 0) + 1
             in_cycle += 1
@@ -136,15 +181,22 @@ def replay_lcm_log(recording: Path, out_dir: Path, params: Path | None = None,
     paths.binary(paths.FW_RUNNER)
     tmp = staging_dir(out_dir)
     try:
-        info = normalise_stream(recording, tmp / "inputs.lcmlog")
+        kept_at: list[tuple[int, int]] = []
+        info = normalise_stream(recording, tmp / "inputs.lcmlog", kept_at)
         (tmp / "firmware.params").write_text(
             firmware_params(sc) if sc is not None else Path(params).read_text(encoding="utf-8"),
             encoding="utf-8")
         try:
             run_firmware(tmp, timeout_s)          # the runner exactly as odosil replay runs it
         except RunError as e:
-            e.args = (f"{recording}: {e}",)
-            raise
+            place = recording_place(kept_at, str(e))
+            if place is None:
+                e.args = (f"{recording}: {e}",)
+                raise
+            # the runner refused an event of the recording: the recording's place, exit 2
+            raise InputErrors([InputError(recording, place, "an event the firmware's "
+                                          "stream reader accepts", str(e).replace(
+                                              "inputs.lcmlog", "the normalised copy"))])
         algorithms = sc.algorithms if sc is not None else ["scmt"]
         wheelsets = sc.tacho_wheelsets if sc is not None else []
         trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", algorithms,

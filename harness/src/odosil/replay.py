@@ -362,6 +362,22 @@ def imu_frames(frame_id: int, values: np.ndarray, lsb: float, first_counter: int
     return data
 
 
+MAX_PROBLEMS_SHOWN = 20
+
+
+def nothing_usable(rec: Recording, why: str = "") -> None:
+    """InputErrors: no usable record is left; each problem (the first
+    MAX_PROBLEMS_SHOWN) at its place, then the verdict."""
+    shown = [InputError(rec.file, p.where, "a usable record", f"{p.kind}: {p.detail}")
+             for p in rec.problems[:MAX_PROBLEMS_SHOWN]]
+    more = len(rec.problems) - len(shown)
+    raise InputErrors(shown + [InputError(
+        rec.file, "", "at least one usable record",
+        ("none" + why + (f" (the first {len(shown)} of {len(rec.problems)} problems "
+                         "above)" if more else " (the problems above)"))
+        if rec.problems else "an empty recording" + why)])
+
+
 def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Built:
     """Bench frames and edges from a recording; problems appended to ``rec.problems``.
 
@@ -373,9 +389,7 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
     cycle = m.cycle_ns
     ft = frame_table(rec.frames)
     if not (len(ft) or rec.samples or rec.edges):
-        raise InputErrors([InputError(rec.file, "", "at least one usable record",
-                                      "none (see the problems above)" if rec.problems
-                                      else "an empty recording")])
+        nothing_usable(rec)
     firsts = ([float(ft.t_s.min())] if len(ft) else []) + [s.t_s for s in rec.samples] + \
         [s.t_s for s in rec.edges]
     offset = tb["offset_s"] if "offset_s" in tb else min(firsts)

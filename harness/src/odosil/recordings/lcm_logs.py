@@ -88,8 +88,9 @@ class Events:
     def __init__(self, buf: bytes, pos, chlen, data_at, size, problems, words):
         self.buf, self.pos, self.chlen = buf, pos, chlen
         self.data_at, self.size, self.problems, self._words = data_at, size, problems, words
-        self._of: dict[str, np.ndarray] = {}
+        self._of: dict[bytes, np.ndarray] = {}
         self._names: list[str] | None = None
+        self._raw_names: list[bytes] | None = None
         self._evnum: np.ndarray | None = None
 
     @property
@@ -104,36 +105,56 @@ class Events:
     def __len__(self) -> int:
         return int(self.pos.size)
 
-    def of(self, channel: str) -> np.ndarray:
-        """Indices of the events on ``channel`` (names of that length compared whole)."""
-        if channel not in self._of:
-            name = np.frombuffer(channel.encode(), dtype=np.uint8)
+    def of(self, channel: "str | bytes") -> np.ndarray:
+        """Indices of the events on ``channel`` (names of that length compared whole, as
+        bytes: a name is the bytes of the file, whatever their encoding)."""
+        key = channel if isinstance(channel, bytes) else channel.encode()
+        if key not in self._of:
+            name = np.frombuffer(key, dtype=np.uint8)
             sel = np.flatnonzero(self.chlen == name.size)
-            if sel.size:
+            if sel.size and name.size:
                 got = _gather(np.frombuffer(self.buf, dtype=np.uint8), self.pos[sel] + 28,
                               name.size)
                 sel = sel[np.all(got == name, axis=1)]
-            self._of[channel] = sel
-        return self._of[channel]
+            self._of[key] = sel
+        return self._of[key]
+
+    @property
+    def raw_names(self) -> list[bytes]:
+        """The distinct channel names, as bytes, in order of first use. Each round takes
+        the first event not yet named and marks every event of its name, that one
+        included (its own bytes are the key): the loop ends after at most one round per
+        event (issue #20: a name decoded to text and encoded back is not its bytes when
+        it holds a byte >= 0x80, and the loop never ended)."""
+        if self._raw_names is None:
+            names: list[bytes] = []
+            seen = np.zeros(len(self), dtype=bool)
+            left = int(seen.size)
+            while left:
+                i = int(np.argmin(seen))
+                at = int(self.pos[i]) + 28
+                raw = bytes(self.buf[at:at + int(self.chlen[i])])
+                sel = self.of(raw)
+                if not np.any(sel == i):    # its own bytes match it: progress is sure
+                    raise AssertionError(f"event {i}: its channel name does not match it")
+                seen[sel] = True
+                left = int(seen.size - np.count_nonzero(seen))
+                names.append(raw)
+            self._raw_names = names
+        return self._raw_names
 
     @property
     def names(self) -> list[str]:
+        """The distinct channel names as text (bytes that are not UTF-8 replaced)."""
         if self._names is None:
-            names: list[str] = []
-            seen = np.zeros(len(self), dtype=bool)
-            while not seen.all():
-                i = int(np.flatnonzero(~seen)[0])
-                at = int(self.pos[i]) + 28
-                name = self.buf[at:at + int(self.chlen[i])].decode("utf-8", errors="replace")
-                seen[self.of(name)] = True
-                names.append(name)
-            self._names = names
+            self._names = [n.decode("utf-8", errors="replace") for n in self.raw_names]
         return self._names
 
     @property
     def channel(self) -> np.ndarray:
+        """Index into :attr:`names` of each event's channel."""
         out = np.zeros(len(self), dtype=np.int64)
-        for k, name in enumerate(self.names):
+        for k, name in enumerate(self.raw_names):
             out[self.of(name)] = k
         return out
 
@@ -164,6 +185,7 @@ def index_events(buf: bytes) -> Events:
     problems: list[Problem] = []
     w = _Words(buf)
     c = w.find(SYNC)
+    every_sync = c
     c = c[c + 28 <= a.size]
     hdr = _gather(a, c, 28).view(_HEADER_FIELDS).ravel()
     chlen, dlen = hdr["chlen"].astype(np.int64), hdr["dlen"].astype(np.int64)
@@ -175,6 +197,7 @@ def index_events(buf: bytes) -> Events:
     else:
         chosen_l: list[int] = []
         cl, nl, chl = c.tolist(), nxt.tolist(), chlen.tolist()
+        syncs = set(every_sync.tolist())
         j, at = 0, 0
         while at < a.size:
             while j < len(cl) and cl[j] < at:
@@ -198,11 +221,26 @@ def index_events(buf: bytes) -> Events:
                     break
                 at = later
                 continue
-            if nl[j] > a.size:
-                problems.append(Problem("truncated", f"byte {at}",
-                                        f"the event declares {nl[j] - at} bytes, the "
-                                        f"file ends {a.size - at} bytes after its start", 1))
-                break
+            if nl[j] > a.size or (nl[j] < a.size and nl[j] not in syncs):
+                # its lengths do not end at the file's end or at an event: a damaged
+                # length field (or the file's end cuts it): go on at the next sync word
+                later = cl[j + 1] if j + 1 < len(cl) else None
+                if later is None and nl[j] > a.size:
+                    problems.append(Problem("truncated", f"byte {at}",
+                                            f"the event declares {nl[j] - at} bytes, the "
+                                            f"file ends {a.size - at} bytes after its "
+                                            "start", 1))
+                    break
+                problems.append(Problem("corrupted", f"byte {at}", f"the event declares "
+                                        f"{nl[j] - at} bytes (channel {chl[j]}, data "
+                                        f"{nl[j] - at - 28 - chl[j]}), which do not end at "
+                                        "an event or at the end of the file; skipped to " +
+                                        (f"byte {later}" if later is not None else "the end"),
+                                        1))
+                if later is None:
+                    break
+                at = later
+                continue
             chosen_l.append(j)
             at = nl[j]
         chosen = np.asarray(chosen_l, dtype=np.int64)

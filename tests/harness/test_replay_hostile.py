@@ -1,0 +1,158 @@
+"""Hostile recordings (issue #20, items 1, 2 and 12): every damaged recording ends by
+itself, bounded, with exit 0, 1 or 2 and a message naming the recording and the place
+(line N / byte N). Each test is named after the requirement it checks and failed on the
+code before its fix. The property test over real exports is test_replay_properties.py."""
+
+from __future__ import annotations
+
+import os
+import resource
+import struct
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+SYNC = 0xEDA1DA01
+PARAMS = ("cycle_us=10000\ntacho_count=0\nwheel_diameter_tolerance=0.01\nimu.present=1\n"
+          "port.timer_start_us=0\n")
+
+
+def _candump(n: int = 60, t0: float = 1.0, step: float = 0.005) -> str:
+    """A clean candump log of IMU frames (ids 0x100 and 0x101 alternating)."""
+    return "".join(f"({t0 + i * step:.6f}) can0 {0x100 + i % 2:03X}#{i % 256:02X}00000000000000\n"
+                   for i in range(n))
+
+
+def _mapping(tmp_path: Path, extra: str = "") -> Path:
+    m = tmp_path / "m.yaml"
+    m.write_text("name: t\ntachometers: {source: none}\n" + extra)
+    return m
+
+
+def _stream(tmp_path: Path, n: int = 60) -> Path:
+    """A bench event stream (header, CAN frames, ticks) made by the replay's encoder."""
+    from odosil.recordings.can_logs import read_can_log
+    from odosil.replay import build, load_mapping, write_stream
+    log = tmp_path / "src.log"
+    log.write_text(_candump(n))
+    m = load_mapping(_mapping(tmp_path))
+    out = tmp_path / "stream.lcmlog"
+    write_stream(out, build(read_can_log(log, "log"), m), m, "log")
+    return out
+
+
+def _events(buf: bytes) -> list[tuple[int, int, int]]:
+    """(offset, channel length, data length) of each event, walked by the lengths."""
+    out, at = [], 0
+    while at < len(buf):
+        _, _, _, chlen, dlen = struct.unpack_from(">IqqII", buf, at)
+        out.append((at, chlen, dlen))
+        at += 28 + chlen + dlen
+    return out
+
+
+def _odosil(args: list[str], cwd: Path, timeout: float = 60.0,
+            mem_bytes: int = 2 << 30) -> subprocess.CompletedProcess:
+    """The command line in its own process, bounded in time and address space."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(REPO / "harness" / "src") + os.pathsep + env.get("PYTHONPATH", "")
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (mem_bytes, mem_bytes))
+    return subprocess.run([sys.executable, "-m", "odosil.cli"] + args, cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=limit)
+
+
+# ---- item 1: LCM channel names --------------------------------------------------------
+def test_lcm_channel_names_with_bytes_above_0x7f_are_listed_in_one_pass(tmp_path):
+    """Events.names ends after at most one round per event whatever the name's bytes (it
+    looped for ever on a name holding a byte >= 0x80: decoded to text and encoded back,
+    the name no longer matched its own event)."""
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); "
+            "from odosil.recordings.lcm_logs import index_events; import struct; "
+            "ev = lambda ch, d: struct.pack('>IqqII', 0xEDA1DA01, 0, 0, len(ch), len(d)) + ch + d; "
+            "buf = ev(b'ODOSIL_HEADER', b'x') + ev(b'ODO\\xffSIL', b'yy') + ev(b'\\x80', b'') "
+            "+ ev(b'ODO\\xffSIL', b'z'); "
+            "e = index_events(buf); print(len(e.names), e.channel.tolist(), e.raw_names)")
+    done = subprocess.run([sys.executable, "-c", code, str(REPO / "harness" / "src")],
+                          capture_output=True, text=True, timeout=30)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "3 [0, 1, 2, 1] [b'ODOSIL_HEADER', b'ODO\\xffSIL', b'\\x80']"
+
+
+def test_lcm_log_without_mapping_with_a_non_ascii_channel_name_exits_2_at_its_byte_offset(
+        tmp_path, runner):
+    rec = _stream(tmp_path)
+    buf = bytearray(rec.read_bytes())
+    at = _events(bytes(buf))[3][0]
+    buf[at + 28] |= 0x80                         # a flipped top bit in a channel name
+    rec.write_bytes(bytes(buf))
+    (tmp_path / "fw.params").write_text(PARAMS)
+    done = _odosil(["replay", str(rec), "--params", "fw.params", "--out", "o"], tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert f"{rec}: byte {at}: " in done.stderr and "not printable ASCII" in done.stderr
+    assert not (tmp_path / "o").exists() and not list(tmp_path.glob(".o.*"))
+
+
+# ---- item 12: LCM logs ----------------------------------------------------------------
+def test_truncated_lcm_log_without_mapping_exits_2_naming_the_recording_and_byte_offset(
+        tmp_path, runner):
+    rec = _stream(tmp_path)
+    buf = rec.read_bytes()
+    last = _events(buf)[-1][0]
+    rec.write_bytes(buf[:last + 30])             # cut inside the last event
+    (tmp_path / "fw.params").write_text(PARAMS)
+    done = _odosil(["replay", str(rec), "--params", "fw.params", "--out", "o"], tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert f"{rec}: byte {last}: " in done.stderr and "truncated" in done.stderr
+    assert "Traceback" not in done.stderr and not (tmp_path / "o").exists()
+
+
+def test_lcm_event_length_0x7fffffff_is_reported_in_the_recording_at_its_byte_offset(
+        tmp_path, runner):
+    """Without a mapping: exit 2 naming the recording (not the staging copy) and the
+    event's offset. With a mapping: the events after it are read (the walk resumes at
+    the next sync word), the damage is a problem at that offset."""
+    from odosil.recordings.lcm_logs import read_lcm_log
+    rec = _stream(tmp_path)
+    buf = bytearray(rec.read_bytes())
+    ev = _events(bytes(buf))
+    at = ev[10][0]
+    struct.pack_into(">I", buf, at + 24, 0x7FFFFFFF)
+    rec.write_bytes(bytes(buf))
+    (tmp_path / "fw.params").write_text(PARAMS)
+    done = _odosil(["replay", str(rec), "--params", "fw.params", "--out", "o"], tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert f"{rec}: byte {at}: " in done.stderr and ".partial-" not in done.stderr
+    r = read_lcm_log(rec)
+    assert [(p.kind, p.where) for p in r.problems] == [("corrupted", f"byte {at}")]
+    assert r.frames.pos.max() > at               # what follows the damage is read
+
+
+@pytest.mark.parametrize("content", [b"", bytes(4096)], ids=["empty", "all-zero"])
+def test_empty_or_all_zero_lcm_log_is_refused_as_not_an_lcm_log_at_byte_0(
+        tmp_path, runner, content):
+    rec = tmp_path / "x.lcmlog"
+    rec.write_bytes(content)
+    (tmp_path / "fw.params").write_text(PARAMS)
+    done = _odosil(["replay", str(rec), "--params", "fw.params", "--out", "o"], tmp_path)
+    assert done.returncode == 2
+    assert f"{rec}: byte 0: expected an LCM log" in done.stderr, done.stderr
+    assert "--mapping and --out are required" not in done.stderr
+
+
+# ---- item 12: messages ----------------------------------------------------------------
+def test_nothing_usable_left_lists_each_problem_with_its_place(tmp_path, capsys):
+    from odosil.cli import main
+    f = tmp_path / "x.log"
+    f.write_text("(1.0) can0 zz#00\n(1.1) can0 100#0011223344556677889900\n")
+    assert main(["replay", str(f), "--mapping", str(_mapping(tmp_path)), "--out",
+                 str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert f"{f}: line 1: expected a usable record, got corrupted" in err
+    assert f"{f}: line 2: expected a usable record, got corrupted" in err
+    assert "at least one usable record, got none (the problems above)" in err
