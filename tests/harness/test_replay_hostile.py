@@ -28,7 +28,8 @@ def _candump(n: int = 60, t0: float = 1.0, step: float = 0.005) -> str:
 
 def _mapping(tmp_path: Path, extra: str = "") -> Path:
     m = tmp_path / "m.yaml"
-    m.write_text("name: t\ntachometers: {source: none}\n" + extra)
+    m.write_text("name: t\n" + ("" if "tachometers:" in extra else
+                                "tachometers: {source: none}\n") + extra)
     return m
 
 
@@ -156,3 +157,108 @@ def test_nothing_usable_left_lists_each_problem_with_its_place(tmp_path, capsys)
     assert f"{f}: line 1: expected a usable record, got corrupted" in err
     assert f"{f}: line 2: expected a usable record, got corrupted" in err
     assert "at least one usable record, got none (the problems above)" in err
+
+
+# ---- item 2: forward time jumps --------------------------------------------------------
+def _build(tmp_path: Path, text: str, mapping_extra: str = ""):
+    from odosil.recordings.can_logs import read_can_log
+    from odosil.replay import build, load_mapping
+    f = tmp_path / "x.log"
+    f.write_text(text)
+    rec = read_can_log(f, "log")
+    return rec, build(rec, load_mapping(_mapping(tmp_path, mapping_extra)))
+
+
+def _shift(lines: list[str], at: int, by_s: float, only_one: bool) -> str:
+    out = []
+    for k, ln in enumerate(lines):
+        if k == at or (k > at and not only_one):
+            t, rest = ln[1:].split(")", 1)
+            ln = f"({float(t) + by_s:.6f}){rest}"
+        out.append(ln)
+    return "".join(out)
+
+
+@pytest.mark.parametrize("by_s", [1e4, 1e5, 5.0, -1e4])
+def test_one_frame_with_a_damaged_time_is_skipped_at_its_line_and_the_frames_after_it_replayed(
+        tmp_path, by_s):
+    """One candump frame 10^4 s ahead made 10^6 firmware cycles and every real frame after
+    it was dropped as "backwards": now that frame alone is skipped ("jump" at its line,
+    or "backwards" when it is behind) and the replay keeps its length."""
+    lines = _candump(60).splitlines(keepends=True)
+    rec, b = _build(tmp_path, _shift(lines, 30, by_s, only_one=True))
+    got = [(p.kind, p.where, p.skipped) for p in rec.problems]
+    assert got == [("jump" if by_s > 0 else "backwards", "line 31", 1)], got
+    assert len(b.frames) == 59
+    assert b.ticks == 30                       # 59 frames over 0.295 s: 30 cycles of 10 ms
+
+
+def test_forward_jump_beyond_max_jump_s_that_persists_stops_the_replay_before_it_at_its_line(
+        tmp_path):
+    lines = _candump(60).splitlines(keepends=True)
+    rec, b = _build(tmp_path, _shift(lines, 30, 1e5, only_one=False))
+    [p] = [p for p in rec.problems if p.kind == "jump"]
+    assert (p.where, p.skipped) == ("line 31", 30) and "max_jump_s (10 s)" in p.detail
+    assert len(b.frames) == 30 and b.ticks == 15
+
+
+def test_forward_jump_within_max_jump_s_is_a_gap_of_the_recording(tmp_path):
+    lines = _candump(60).splitlines(keepends=True)
+    rec, b = _build(tmp_path, _shift(lines, 30, 30.0, only_one=False),
+                    "time_base: {max_jump_s: 60}\n")
+    assert not [p for p in rec.problems if p.kind == "jump"]
+    assert len(b.frames) == 60 and {g["sensor"] for g in b.gaps} == {"CAN 0x100", "CAN 0x101"}
+    assert b.ticks == 3030
+
+
+def test_first_frame_with_a_damaged_time_does_not_move_bench_t_0(tmp_path):
+    lines = _candump(60).splitlines(keepends=True)
+    rec, b = _build(tmp_path, _shift(lines, 0, -5e4, only_one=True))
+    assert [(p.kind, p.where) for p in rec.problems] == [("jump", "line 1")]
+    assert b.summary["offset_s"] == pytest.approx(1.005) and b.ticks == 29
+
+
+def test_candump_time_1e308_is_corrupted_at_its_line_without_numpy_warnings(tmp_path):
+    import warnings
+    lines = _candump(60).splitlines(keepends=True)
+    lines[20] = "(1e308)" + lines[20].split(")", 1)[1]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rec, b = _build(tmp_path, "".join(lines))
+    [p] = rec.problems
+    assert (p.kind, p.where) == ("corrupted", "line 21") and "1e+308" in p.detail
+    assert len(b.frames) == 59 and b.ticks == 30
+
+
+def test_edge_frame_whose_edge_time_disagrees_with_its_frame_time_is_corrupted(tmp_path):
+    """An export edge frame carries its edge time in its payload (docs/replay.md): a
+    damaged payload time (here 2^47 ns = 39 h) is not an edge to step the firmware to."""
+    lines = _candump(60).splitlines(keepends=True)
+    lines.insert(21, "(1.100000) can0 7E0#0002" + (1 << 47).to_bytes(6, "little").hex() + "\n")
+    text = "".join(lines)
+    rec, b = _build(tmp_path, text,
+                    "tachometers: {source: edges, wheels: [{}]}\ntime_base: {offset_s: 1.0}\n")
+    [p] = [p for p in rec.problems if p.kind == "corrupted"]
+    assert p.where == "line 22" and "edge time" in p.detail
+    assert b.ticks == 30 and b.summary["edges"] == 0
+
+
+def test_pbl_csv_with_30_flipped_characters_replays_in_its_own_length(tmp_path):
+    """30 flipped characters in a field recording made 14 million cycles (21 GB)."""
+    import random
+    from odosil.importers import pbl_csv
+    from odosil.replay import build, load_mapping
+    src = next((REPO / "tests" / "data" / "field").glob("*Modena*.csv"))
+    m = load_mapping(REPO / "vectors" / "replay" / "field-pbl.yaml")
+    clean = build(pbl_csv.read(src), m).ticks
+    for seed in range(4):
+        r = random.Random(seed)
+        b = bytearray(src.read_bytes())
+        for _ in range(30):
+            b[r.randrange(len(b))] = r.choice(b"0123456789abcdef:.,")
+        f = tmp_path / f"d{seed}.csv"
+        f.write_bytes(bytes(b))
+        rec = pbl_csv.read(f)
+        got = build(rec, m).ticks
+        assert got <= clean + 1, (seed, got, [p.as_dict() for p in rec.problems
+                                              if p.kind == "jump"])

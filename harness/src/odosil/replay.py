@@ -47,7 +47,7 @@ import numpy as np
 from . import __version__, lcmtypes, paths
 from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors, \
     RunError, describe
-from .recordings import CAN_FORMATS, Problem, Recording, format_of, frame_table
+from .recordings import CAN_FORMATS, Problem, Recording, Sample, format_of, frame_table
 from .schema import ABSENT, Field, Validator
 
 # ---- bench frames (interfaces/can/odosil.dbc) and the export's own frames ------------
@@ -102,11 +102,16 @@ MAPPING = Field("map", "a replay mapping file", fields={
                      ABSENT),
     }),
     "time_base": Field("map", "recorder time to bench time", {}, fields={
-        "offset_s": _f("recorder time of bench t = 0 (default: the first record's)"),
+        "offset_s": _f("recorder time of bench t = 0 (default: the earliest record "
+                       "kept by the order check)", minimum=-4e9, maximum=4e9),
         "drift_ppm": _f("recorder clock rate error against the bench (+: runs fast)", 0.0,
                         minimum=-100000.0, maximum=100000.0),
         "max_backstep_s": _f("records earlier than the latest by at most this are "
                              "re-sorted; further back they are skipped", 0.01, minimum=0),
+        "max_jump_s": _f("a record later than the latest before it by more than this "
+                         "is a forward jump: damaged if the records after it come back "
+                         "(skipped), else the replay stops before it (docs/replay.md)",
+                         10.0, minimum=0, exclusive_minimum=True, maximum=1e6),
         "max_gap_s": _f("a sensor silent longer than this is a gap", 0.1,
                         minimum=0, exclusive_minimum=True),
         "resolution_s": _f("the recorder's timestamp quantum: recorder times are rounded "
@@ -363,6 +368,106 @@ def imu_frames(frame_id: int, values: np.ndarray, lsb: float, first_counter: int
 
 
 MAX_PROBLEMS_SHOWN = 20
+# Recorder times beyond this are damage: with any offset and drift the bench time stays
+# inside int64 nanoseconds (2**63 ns = 9.2e9 s); 4e9 s is the year 2096 as a Unix time.
+MAX_RECORDER_TIME_S = 4e9
+# A run of at most this many records ahead of the timeline, followed by one back on it,
+# is taken as damaged times (time_base.max_jump_s, docs/replay.md).
+MAX_DAMAGED_RUN = 16
+
+
+class TimeOrder:
+    """The order check of one sequence of record times (bench ns, file order).
+
+    ``keep`` says which records are replayed; ``problems`` is (index, Problem) in file
+    order. Rules (docs/replay.md, "Time order and forward jumps"), with B =
+    ``max_backstep_s`` and J = ``max_jump_s``:
+
+    - a record at most B earlier than the latest kept is re-sorted; further back it is
+      skipped (``backwards``);
+    - a run of at most MAX_DAMAGED_RUN records more than B ahead of the latest kept,
+      followed by a record back on the timeline (not earlier than latest - B, and more
+      than B before the run), has damaged times: skipped (``jump``), whatever its size;
+    - any other record more than J after the latest kept is a forward jump the mapping
+      does not allow: the replay stops before it, and it and every record after it are
+      skipped (one ``jump`` problem at its place, with the count);
+    - the timeline starts at the first of three records in a row no more than J apart
+      (within the first MAX_DAMAGED_RUN); records before it are skipped (``jump``).
+
+    Vectorised when no record goes back by more than B or ahead by more than J; else
+    one pass in Python (each record visited once, a look-ahead of at most
+    MAX_DAMAGED_RUN records where a step exceeds B)."""
+
+    def __init__(self, t: np.ndarray, back_ns: int, jump_ns: int, jump_s: float,
+                 where, what):
+        t = np.asarray(t, dtype=np.int64)
+        n = int(t.size)
+        self.keep = np.ones(n, dtype=bool)
+        self.problems: list[tuple[int, Problem]] = []
+        if n == 0:
+            return
+        prev = np.maximum.accumulate(np.concatenate((t[:1], t)))[:-1]
+        step = t - prev
+        if np.all(step >= -back_ns) and np.all(step <= jump_ns):
+            for j in np.flatnonzero(step < 0).tolist():
+                self.problems.append((j, Problem("backwards", where(j), f"{what(j)} "
+                                                 f"{-int(step[j]) / 1e3:.0f} µs earlier "
+                                                 "than the record before: re-sorted", 0)))
+            return
+        self.keep[:] = False
+        tl = t.tolist()
+        start = 0
+        for a in range(min(n, MAX_DAMAGED_RUN)):
+            if a + 2 >= n or (abs(tl[a + 1] - tl[a]) <= jump_ns and
+                              abs(tl[a + 2] - tl[a + 1]) <= jump_ns):
+                start = a
+                break
+        for j in range(start):
+            self.problems.append((j, Problem("jump", where(j), f"{what(j)} at "
+                                             f"{tl[j] / 1e9:.6f} s, more than "
+                                             f"time_base.max_jump_s ({jump_s:g} s) from the "
+                                             "records after it: its time is damaged; "
+                                             "skipped", 1)))
+        latest = tl[start]
+        self.keep[start] = True
+        j = start + 1
+        while j < n:
+            tn = tl[j]
+            if tn < latest - back_ns:
+                self.problems.append((j, Problem("backwards", where(j), f"{what(j)} at "
+                                                 f"{tn / 1e9:.6f} s, {(latest - tn) / 1e9:.6f}"
+                                                 " s before an earlier record: skipped", 1)))
+                j += 1
+                continue
+            if tn > latest + back_ns:
+                w = t[j + 1:j + 1 + MAX_DAMAGED_RUN]
+                back_on = np.flatnonzero((w >= latest - back_ns) & (w < tn - back_ns))
+                if back_on.size:                  # a run of damaged times
+                    k = j + 1 + int(back_on[0])
+                    for r in range(j, k):
+                        self.problems.append((r, Problem(
+                            "jump", where(r), f"{what(r)} at {tl[r] / 1e9:.6f} s, "
+                            f"{(tl[r] - latest) / 1e9:.6f} s after the record before it, "
+                            f"while the record after it is back at {tl[k] / 1e9:.6f} s: "
+                            "its time is damaged; skipped", 1)))
+                    j = k
+                    continue
+                if tn > latest + jump_ns:         # the recording goes on far later
+                    self.problems.append((j, Problem(
+                        "jump", where(j), f"{what(j)} at {tn / 1e9:.6f} s, "
+                        f"{(tn - latest) / 1e9:.6f} s after the record before it, more than "
+                        f"time_base.max_jump_s ({jump_s:g} s): the replay stops before it; "
+                        f"the {n - j} records from here on are skipped (replay them apart "
+                        "with their own time_base.offset_s, or raise time_base.max_jump_s)",
+                        n - j)))
+                    break
+            elif tn < latest:
+                self.problems.append((j, Problem("backwards", where(j), f"{what(j)} "
+                                                 f"{(latest - tn) / 1e3:.0f} µs earlier than "
+                                                 "the record before: re-sorted", 0)))
+            latest = max(latest, tn)
+            self.keep[j] = True
+            j += 1
 
 
 def nothing_usable(rec: Recording, why: str = "") -> None:
@@ -390,11 +495,34 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
     ft = frame_table(rec.frames)
     if not (len(ft) or rec.samples or rec.edges):
         nothing_usable(rec)
-    firsts = ([float(ft.t_s.min())] if len(ft) else []) + [s.t_s for s in rec.samples] + \
-        [s.t_s for s in rec.edges]
-    offset = tb["offset_s"] if "offset_s" in tb else min(firsts)
+    # recorder times the bench can represent (int64 ns after any time base): beyond them
+    # a time is damage (1e308 once read as "backwards at -9223372036.85 s")
+    frame_ok = np.abs(ft.t_s) <= MAX_RECORDER_TIME_S             # NaN: False
+    for i in np.flatnonzero(~frame_ok)[:MAX_PROBLEMS_SHOWN].tolist():
+        rec.problems.append(Problem("corrupted", ft.where(i), f"frame time {float(ft.t_s[i])!r} s "
+                                    f"is beyond ±{MAX_RECORDER_TIME_S:.0e} s: skipped", 1))
+    if np.count_nonzero(~frame_ok) > MAX_PROBLEMS_SHOWN:
+        rec.problems.append(Problem("corrupted", ft.where(int(np.flatnonzero(~frame_ok)[
+            MAX_PROBLEMS_SHOWN])), f"{np.count_nonzero(~frame_ok) - MAX_PROBLEMS_SHOWN} more "
+            "frames with such times from here on: skipped", 0))
+
+    def time_ok(x: Sample) -> bool:
+        good = math.isfinite(x.t_s) and abs(x.t_s) <= MAX_RECORDER_TIME_S
+        if not good:
+            rec.problems.append(Problem("corrupted", x.where, f"{x.kind} time {x.t_s!r} s "
+                                        f"is beyond ±{MAX_RECORDER_TIME_S:.0e} s: skipped", 1))
+        return good
+    samples = [x for x in rec.samples if time_ok(x)]
+    rec_edges = [x for x in rec.edges if time_ok(x)]
     drift = tb["drift_ppm"]
+    res = tb["resolution_s"]
     back_ns = int(round(tb["max_backstep_s"] * 1e9))
+    jump_ns = int(round(tb["max_jump_s"] * 1e9))
+    # the order check runs on a provisional time base; without offset_s the bench's
+    # t = 0 is then the earliest record the check kept
+    first = [float(ft.t_s[frame_ok][0])] if np.any(frame_ok) else []
+    first += [x.t_s for x in samples[:1]] + [x.t_s for x in rec_edges[:1]]
+    offset = tb["offset_s"] if "offset_s" in tb else (first[0] if first else 0.0)
     sensors = {s["id"]: s for s in d["can"]["sensors"]}
     source = d["tachometers"]["source"]
     dbc = None
@@ -407,56 +535,52 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
     counts = {"frames_read": len(ft), "samples_read": len(rec.samples),
               "passthrough": 0, "decoded": 0, "edges": 0}
 
-    res = tb["resolution_s"]
-    t_ns = to_bench_ns_array(ft.t_s, offset, drift, res)
-    std = ~ft.extended
+    t_rec = np.where(frame_ok, ft.t_s, offset)
+    t_ns = to_bench_ns_array(t_rec, offset, drift, res)
+    std = ~ft.extended & frame_ok
     is_sync = std & (ft.id == ID_EXPORT_SYNC)
     is_edge = std & (ft.id == ID_EXPORT_EDGE)
     is_pass = std & np.isin(ft.id, list(d["can"]["passthrough"])) & ~is_sync & ~is_edge
-    rest = ~(is_sync | is_edge | is_pass)
+    rest = ~(is_sync | is_edge | is_pass) & frame_ok
     counters = {c["id"]: (i, c) for i, c in enumerate(d["tachometers"]["counters"])} \
         if source == "pulse_counts" else {}
     is_count = rest & np.isin(ft.id, list(counters))
     rest &= ~is_count
     is_sens = rest & np.isin(ft.id, list(sensors))
     rest &= ~is_sens & ~np.isin(ft.id, list(d["can"]["ignore"]))
-    marks = t_ns[is_sync].tolist()           # export markers (bench t = 0, last tick)
 
-    # order check over the edge, passthrough and sensor frames, then the samples
-    checked = np.flatnonzero(is_edge | is_pass | is_sens | is_count)
+    # order check over the export, edge, passthrough and sensor frames, then the samples
+    # (TimeOrder: re-sorted, skipped backwards, damaged times, forward jumps)
+    checked = np.flatnonzero(is_sync | is_edge | is_pass | is_sens | is_count)
     tc = t_ns[checked]
     ordered: list[tuple[int, Problem]] = []   # (frame index, problem) in frame order
-    skipped_back: list[Problem] = []
 
     def what(i: int) -> str:
         return "edge frame" if is_edge[i] else f"frame 0x{int(ft.id[i]):X}"
 
-    prev = np.maximum.accumulate(np.concatenate(([-(1 << 62)], tc)))[:-1] if tc.size \
-        else tc
-    if np.all(tc >= prev - back_ns):          # nothing skipped: the running max is exact
-        keep = np.ones(tc.size, dtype=bool)
-        for j in np.flatnonzero(tc < prev):
-            i = int(checked[j])
-            ordered.append((i, Problem("backwards", ft.where(i), f"{what(i)} "
-                                       f"{(int(prev[j]) - int(tc[j])) / 1e3:.0f} µs earlier "
-                                       "than the record before: re-sorted", 0)))
-        latest = int(max(prev[-1], tc[-1])) if tc.size else -(1 << 62)
-    else:
-        keep = np.zeros(tc.size, dtype=bool)
-        latest = -(1 << 62)
-        for j, tn in enumerate(tc.tolist()):
-            i = int(checked[j])
-            if tn < latest - back_ns:
-                skipped_back.append(Problem("backwards", ft.where(i), f"{what(i)} at "
-                                            f"{tn / 1e9:.6f} s, {(latest - tn) / 1e9:.6f} s "
-                                            "before an earlier record: skipped", 1))
-                continue
-            if tn < latest:
-                ordered.append((i, Problem("backwards", ft.where(i), f"{what(i)} "
-                                           f"{(latest - tn) / 1e3:.0f} µs earlier than the "
-                                           "record before: re-sorted", 0)))
-            latest = max(latest, tn)
-            keep[j] = True
+    ts = to_bench_ns_array([x.t_s for x in samples], offset, drift, res)
+    seq = TimeOrder(np.concatenate((tc, ts)), back_ns, jump_ns, tb["max_jump_s"],
+                    lambda j: ft.where(int(checked[j])) if j < tc.size else
+                    samples[j - tc.size].where,
+                    lambda j: what(int(checked[j])) if j < tc.size else
+                    f"{samples[j - tc.size].kind} sample")
+    keep, keep_samples = seq.keep[:tc.size], seq.keep[tc.size:]
+    ordered.extend((int(checked[j]), p) for j, p in seq.problems if j < tc.size)
+    sample_problems = [p for j, p in seq.problems if j >= tc.size]
+    et_all = np.asarray([int(x.values[2]) for x in rec_edges], dtype=np.int64)
+    eseq = TimeOrder(et_all, back_ns, jump_ns, tb["max_jump_s"],
+                     lambda j: rec_edges[j].where, lambda j: "tachometer edge")
+    rec_edges = [x for x, k in zip(rec_edges, eseq.keep) if k]
+    if "offset_s" not in tb:                  # t = 0 at the earliest record kept
+        kept_t = np.concatenate((t_rec[checked[keep]], np.asarray(
+            [x.t_s for x, k in zip(samples, keep_samples) if k], dtype=np.float64)))
+        base = float(kept_t.min()) if kept_t.size else \
+            (min(x.t_s for x in rec_edges) if rec_edges else offset)
+        if base != offset:
+            offset = base
+            t_ns = to_bench_ns_array(t_rec, offset, drift, res)
+            ts = to_bench_ns_array([x.t_s for x in samples], offset, drift, res)
+    marks = t_ns[checked[keep & is_sync[checked]]].tolist()   # export markers kept
     accepted = np.zeros(len(ft), dtype=bool)
     accepted[checked[keep]] = True
 
@@ -465,10 +589,21 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
     edge_arrays = [(np.zeros(0, np.int64), np.zeros(0, np.int64)) for _ in range(n_tacho)]
     if source == "edges":
         sel = np.flatnonzero(is_edge & accepted)
-        tacho = ft.data[sel, 0].astype(np.int64)
         et = np.zeros(sel.size, dtype=np.int64)
         for k in range(6):
             et |= ft.data[sel, 2 + k].astype(np.int64) << (8 * k)
+        # the edge's time (payload, bench ns) and the frame's own time agree in an export
+        # (docs/replay.md): one that does not is damaged, never a far edge to step to
+        off = np.abs(et - t_ns[sel]) > back_ns
+        for i in sel[off][:MAX_PROBLEMS_SHOWN].tolist():
+            ordered.append((i, Problem("corrupted", ft.where(i), "edge frame: its edge time "
+                                       "and its frame time differ by more than "
+                                       "time_base.max_backstep_s: skipped", 1)))
+        if np.count_nonzero(off) > MAX_PROBLEMS_SHOWN:
+            i = int(sel[off][MAX_PROBLEMS_SHOWN])
+            ordered.append((i, Problem("corrupted", ft.where(i), f"{np.count_nonzero(off) - MAX_PROBLEMS_SHOWN} more such edge frames from here on: skipped", 0)))
+        sel, et = sel[~off], et[~off]
+        tacho = ft.data[sel, 0].astype(np.int64)
         code = ft.data[sel, 1].astype(np.int64)
         edge_arrays = [(et[tacho == i], code[tacho == i]) for i in range(n_tacho)]
 
@@ -516,27 +651,21 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
                                         f"identifier 0x{fid:X} is not in the mapping: "
                                         f"{count} frames skipped (first here)", count))
     speed: list = []      # (t_ns, v, accuracy, where)
-    for s in rec.samples:
-        tn = to_bench_ns(s.t_s, offset, drift, res)
-        if tn < latest - back_ns:
-            skipped_back.append(Problem("backwards", s.where, f"{s.kind} sample at "
-                                        f"{tn / 1e9:.6f} s, {(latest - tn) / 1e9:.6f} s "
-                                        "before an earlier record: skipped", 1))
+    rec.problems.extend(sample_problems)
+    for j, sm in enumerate(samples):
+        if not keep_samples[j]:
             continue
-        if tn < latest:
-            rec.problems.append(Problem("backwards", s.where, f"{s.kind} sample "
-                                        f"{(latest - tn) / 1e3:.0f} µs earlier than the "
-                                        "record before: re-sorted", 0))
-        latest = max(latest, tn)
-        if s.kind == "speed":
-            speed.append((tn, s.values[0], s.accuracy, s.where))
-        elif s.kind in ("accel", "gyro"):
+        tn = int(ts[j])
+        if sm.kind == "speed":
+            speed.append((tn, sm.values[0], sm.accuracy, sm.where))
+        elif sm.kind in ("accel", "gyro"):
             phys_t.append(tn)
-            phys_kind.append(s.kind)
-            phys_v.append(s.values)
-    if source == "edges" and rec.edges:
+            phys_kind.append(sm.kind)
+            phys_v.append(sm.values)
+    rec.problems.extend(p for _, p in eseq.problems)
+    if source == "edges" and rec_edges:
         extra = [[] for _ in range(n_tacho)]
-        for s in rec.edges:
+        for s in rec_edges:
             tacho, code, et = s.values
             if tacho < n_tacho:
                 extra[tacho].append((int(et), int(code)))
@@ -575,7 +704,6 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
         f_t, f_id, f_dlc, f_data = f_t[o], f_id[o], f_dlc[o], f_data[o]
     frames = BenchFrames(f_t, f_id, np.zeros(f_t.size, dtype=bool), f_dlc, f_data)
     counts["passthrough"] = int(ps.size)
-    rec.problems.extend(skipped_back)
     speed.sort(key=lambda x: x[0])
 
     t_end = max(([int(f_t[-1])] if f_t.size else []) +

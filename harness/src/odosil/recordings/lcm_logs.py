@@ -221,10 +221,12 @@ def index_events(buf: bytes) -> Events:
                     break
                 at = later
                 continue
-            if nl[j] > a.size or (nl[j] < a.size and nl[j] not in syncs):
-                # its lengths do not end at the file's end or at an event: a damaged
-                # length field (or the file's end cuts it): go on at the next sync word
-                later = cl[j + 1] if j + 1 < len(cl) else None
+            later = cl[j + 1] if j + 1 < len(cl) else None
+            if nl[j] > a.size or (later is not None and later < nl[j] and
+                                  nl[j] < a.size and nl[j] not in syncs):
+                # it runs past the file's end, or over the next event into neither an
+                # event nor the file's end: a damaged length field (or the file's end
+                # cuts it): go on at the next sync word
                 if later is None and nl[j] > a.size:
                     problems.append(Problem("truncated", f"byte {at}",
                                             f"the event declares {nl[j] - at} bytes, the "
@@ -233,8 +235,11 @@ def index_events(buf: bytes) -> Events:
                     break
                 problems.append(Problem("corrupted", f"byte {at}", f"the event declares "
                                         f"{nl[j] - at} bytes (channel {chl[j]}, data "
-                                        f"{nl[j] - at - 28 - chl[j]}), which do not end at "
-                                        "an event or at the end of the file; skipped to " +
+                                        f"{nl[j] - at - 28 - chl[j]}): " + (
+                                            "past the end of the file" if nl[j] > a.size
+                                            else f"over the event at byte {later} into "
+                                            "neither an event nor the file's end") +
+                                        "; skipped to " +
                                         (f"byte {later}" if later is not None else "the end"),
                                         1))
                 if later is None:
