@@ -262,3 +262,62 @@ def test_pbl_csv_with_30_flipped_characters_replays_in_its_own_length(tmp_path):
         got = build(rec, m).ticks
         assert got <= clean + 1, (seed, got, [p.as_dict() for p in rec.problems
                                               if p.kind == "jump"])
+
+
+# ---- item 12 and siblings of item 1: BLF structure --------------------------------------
+def _write_blf(path: Path, n: int, compression_level: int = -1, container: int = 1 << 20):
+    import can
+    w = can.BLFWriter(str(path), compression_level=compression_level)
+    w.max_container_size = container
+    for i in range(n):
+        w.on_message_received(can.Message(timestamp=i * 0.001, arbitration_id=0x100 + i % 2,
+                                          is_extended_id=False, data=bytes([i % 256] * 8)))
+    w.stop()
+
+
+def test_one_flipped_bit_in_a_blf_container_keeps_the_frames_inflated_before_it(tmp_path):
+    """One container (python-can's default of 128 kB holds 2 600 frames): a bit flipped
+    in its compressed data made the whole file unusable. The frames inflated before the
+    damage are kept, the damage is reported at the container's byte offset."""
+    from odosil.recordings.can_logs import read_can_log
+    f = tmp_path / "x.blf"
+    _write_blf(f, 2000)
+    data = f.read_bytes()
+    first = data.find(b"LOBJ", 144)
+    assert data.find(b"LOBJ", first + 1) < 0          # a single container
+    size = int.from_bytes(data[first + 8:first + 12], "little")
+    kept = []
+    for frac in (0.5, 0.7, 0.9):
+        bad = bytearray(data)
+        bad[first + 32 + int((size - 32) * frac)] ^= 0x04
+        g = tmp_path / f"b{frac}.blf"
+        g.write_bytes(bytes(bad))
+        rec = read_can_log(g, "blf")
+        assert any(p.where == f"byte {first}" and "container 0 damaged" in p.detail
+                   for p in rec.problems), [p.as_dict() for p in rec.problems]
+        good = [fr for fr in rec.frames if fr.data == bytes([round(fr.t_s * 1000) % 256] * 8)]
+        kept.append(len(good))
+    assert min(kept) > 0.4 * 2000, kept
+
+
+def test_blf_object_of_size_zero_is_reported_and_the_walk_goes_on(tmp_path):
+    """python-can's inner loop yields the same frame for ever on an object of size 0
+    (memory growing): the walk here reports it and goes on at the next signature."""
+    f = tmp_path / "z.blf"
+    _write_blf(f, 50, compression_level=0)
+    data = bytearray(f.read_bytes())
+    first = data.find(b"LOBJ", 144)
+    obj = data.find(b"LOBJ", first + 32 + 10 * 48)     # the 11th frame's object
+    data[obj + 8:obj + 12] = bytes(4)
+    f.write_bytes(bytes(data))
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); from pathlib import Path; "
+            "from odosil.recordings.can_logs import read_can_log; "
+            "r = read_can_log(Path(sys.argv[2]), 'blf'); "
+            "print(len(r.frames), [(p.kind, p.where) for p in r.problems])")
+    done = subprocess.run([sys.executable, "-c", code, str(REPO / "harness" / "src"), str(f)],
+                          capture_output=True, text=True, timeout=60,
+                          preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS,
+                                                                (1 << 30, 1 << 30)))
+    assert done.returncode == 0, done.stderr[-500:]
+    assert done.stdout.strip() == \
+        f"49 [('corrupted', 'byte {first} (+{obj - first - 32} inflated)')]"

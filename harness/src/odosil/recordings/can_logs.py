@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import io
 import math
+from decimal import Decimal
 import struct
 import zlib
 from pathlib import Path
@@ -137,6 +138,7 @@ def _read_text(path: Path, fmt: str, rec: Recording) -> None:
 _OBJ = struct.Struct("<4sHHII")   # signature, header size, header version, object size, type
 _FILE_HEADER_SIZE_AT = 8          # "LOGG", header size (u32) ...
 _LOG_CONTAINER = 10
+_FILE_HEADER_MIN = 72             # python-can's FILE_HEADER_STRUCT (the file header is 144)
 
 
 def _read_blf(path: Path, rec: Recording) -> None:
@@ -149,16 +151,23 @@ def _read_blf(path: Path, rec: Recording) -> None:
         rec.problems.append(Problem("corrupted", "byte 0", f"not a BLF file: {exc}"))
         return
     header_size = struct.unpack_from("<I", data, 4)[0]
+    if not _FILE_HEADER_MIN <= header_size <= len(data):
+        first = data.find(b"LOBJ", _FILE_HEADER_MIN)
+        rec.problems.append(Problem("corrupted", "byte 4", f"the header declares a header "
+                                    f"of {header_size} bytes: objects looked for from " +
+                                    (f"byte {first}" if first >= 0 else "the end"), 0))
+        header_size = first if first >= 0 else len(data)
     declared = reader.file_size
     if declared and declared > len(data):
         rec.problems.append(Problem(
             "truncated", f"byte {len(data)}",
             f"the header declares {declared} bytes, the file has {len(data)}"))
-    # (container byte offset, its content or None if unreadable, the problem if any)
+    # (container byte offset, its content (None if nothing of it is readable), the
+    # problem if any: a damaged container keeps the part of its content that inflates)
     containers: list[tuple[int, bytes | None, Problem | None]] = []
     pos = header_size
     index = 0
-    while pos + _OBJ.size <= len(data):
+    while pos + _OBJ.size <= len(data):          # every round moves pos forward
         sig, _, _, size, typ = _OBJ.unpack_from(data, pos)
         if sig != b"LOBJ" or size < _OBJ.size:
             nxt = data.find(b"LOBJ", pos + 1)
@@ -174,18 +183,37 @@ def _read_blf(path: Path, rec: Recording) -> None:
             body = data[pos + _OBJ.size:end]
             method = struct.unpack_from("<H", body, 0)[0] if len(body) >= 2 else -1
             payload = body[16:]
-            try:
-                content = zlib.decompressobj().decompress(payload) if method == 2 else payload
-                if end > len(data) and method == 2:
-                    raise zlib.error("container cut short")
-            except zlib.error as exc:
-                containers.append((pos, None, Problem(
-                    "corrupted" if end <= len(data) else "truncated", f"byte {pos}",
-                    f"BLF container {index} unreadable ({exc}): its frames are skipped")))
-                pos = data.find(b"LOBJ", pos + 1) if end > len(data) else end + size % 4
+            if method == 2:
+                content, used, err = _inflate(payload)
+            else:
+                content, used, err = payload, len(payload), None
+            if err is None and used < len(payload) and end <= len(data):
+                # the stream ends before the container does: its size field is damaged;
+                # the next object is looked for where the stream ends
+                true_end = pos + _OBJ.size + 16 + used
+                nxt = data.find(b"LOBJ", true_end, true_end + 8)
+                containers.append((pos, content, Problem(
+                    "corrupted", f"byte {pos}", f"BLF container {index} declares {size} "
+                    f"bytes, its compressed data ends after {true_end - pos}: read to there")))
                 index += 1
-                if pos < 0:
+                pos = nxt if nxt >= 0 else true_end
+                continue
+            if err is not None or (end > len(data) and method == 2):
+                cut = end > len(data)
+                why = err or "the file ends inside it"
+                whole = why.startswith("its Adler-32")
+                containers.append((pos, content or None, Problem(
+                    "truncated" if cut else "corrupted", f"byte {pos}",
+                    f"BLF container {index} damaged ({why}): " + (
+                        "its objects are read (positions: inflated byte offsets in it); "
+                        "those after the damage may be garbage, left to the time order "
+                        "and the frames' own checks" if whole else
+                        f"the objects of its first {len(content)} inflated bytes are read, "
+                        "the rest is skipped" if content else "its frames are skipped"))))
+                index += 1
+                if cut:
                     break
+                pos = end + size % 4
                 continue
             containers.append((pos, content, None))
             index += 1
@@ -195,33 +223,122 @@ def _read_blf(path: Path, rec: Recording) -> None:
         if table is not None:
             rec.frames = table
             return
-    _blf_careful(containers, reader, rec)
+    _blf_walk(containers, reader.start_timestamp, rec)
 
 
-def _blf_careful(containers: list, reader: "can.BLFReader", rec: Recording) -> None:
-    """python-can's parser, container by container (objects may straddle two)."""
-    index = 0
-    for pos, content, problem in containers:
-        if problem is not None:
-            rec.problems.append(problem)
-            reader._tail = b""
-            if content is None and problem.detail.startswith("BLF container"):
-                index += 1
-            continue
-        before = len(rec.frames)
+def _inflate(payload: bytes) -> tuple[bytes, int, str | None]:
+    """A container's zlib stream inflated as far as it goes: (content, compressed bytes
+    used, None) when whole, else (what inflated before the damage, ..., what is wrong).
+    Fed in pieces (a failing piece again 16 bytes at a time from the state before it), so
+    the content before the damage is kept: a bit flip in the compressed data loses what
+    follows it, not the whole container. A failed Adler-32 check comes after the last
+    byte: then all of it inflated, and some of it is wrong."""
+    d = zlib.decompressobj()
+    out: list[bytes] = []
+    piece = 4096
+    for k in range(0, len(payload), piece):
+        saved = d.copy()
         try:
-            for msg in reader._parse_container(content):
-                if msg.is_error_frame or msg.is_remote_frame:
+            out.append(d.decompress(payload[k:k + piece]))
+        except zlib.error as exc:
+            d = saved
+            for j in range(k, min(k + piece, len(payload)), 16):
+                try:
+                    out.append(d.decompress(payload[j:j + 16]))
+                except zlib.error:
+                    break
+            got = b"".join(out)
+            if "incorrect data check" in str(exc):
+                return got, len(payload), (f"its Adler-32 check fails: all {len(got)} bytes "
+                                           "inflated, some of them wrong")
+            return got, k, f"zlib: {exc}"
+        if d.eof:
+            return b"".join(out), len(payload) - len(d.unused_data), None
+    return b"".join(out), len(payload), None if d.eof else "its compressed data ends early"
+
+
+_V1, _V2 = struct.Struct("<LHHQ"), struct.Struct("<LBxHQ8x")   # object headers after the base
+_CAN_MSG = struct.Struct("<HBBL8s")
+_TEN_MICS, _ONE_NANS = Decimal("1e-5"), Decimal("1e-9")
+
+
+def _blf_walk(containers: list, start_timestamp: float, rec: Recording) -> None:
+    """Every object of the containers, walked here (python-can's inner loop made no
+    progress on an object of size 0, yielding the same frame for ever): consecutive
+    readable contents are one run (an object may straddle two containers), a damaged
+    or unreadable container ends the run. In a run the next object is looked for within
+    8 bytes (python-can's padding rule); an object that is not one (no signature, a size
+    below its header) is reported at its container and the walk goes on at the next
+    signature; every step moves forward by at least 4 bytes. CAN_MESSAGE and
+    CAN_MESSAGE2 (header version 1 or 2) are frames at the byte offset of the container
+    in which they end, with python-can's times; remote frames, error frames and other
+    objects are left out, CAN FD frames (not replayable on the classic bus) counted."""
+    fd = [0, ""]
+    run: list[tuple[int, bytes]] = []
+    for pos, content, problem in containers:
+        if content is not None:
+            run.append((pos, content))
+        if problem is not None:
+            _walk_run(run, start_timestamp, rec, fd)
+            rec.problems.append(problem)
+            run = []
+    _walk_run(run, start_timestamp, rec, fd)
+    if fd[0]:
+        rec.problems.append(Problem("unused", fd[1], f"{fd[0]} CAN FD frames: not replayed "
+                                    "(the bench's bus is classic CAN), first here", fd[0]))
+
+
+def _walk_run(run: list, start_timestamp: float, rec: Recording, fd: list) -> None:
+    if not run:
+        return
+    buf = b"".join(c for _, c in run)
+    ends = np.cumsum([len(c) for _, c in run])
+    at = [p for p, _ in run]
+
+    def place(k: int) -> str:
+        """The container's byte offset, and the offset in its inflated content."""
+        c = min(int(np.searchsorted(ends, k, side="left")), len(at) - 1)
+        return f"byte {at[c]} (+{k - (int(ends[c - 1]) if c else 0)} inflated)"
+    p, n = 0, len(buf)
+    while p + 16 <= n:
+        q = buf.find(b"LOBJ", p, p + 8)
+        if q < 0 or q + 16 > n:
+            if q < 0 and n - p > 8:
+                r = buf.find(b"LOBJ", p + 1)
+                rec.problems.append(Problem("corrupted", place(p), "no BLF object where "
+                                            "the one before ends: skipped to " + (
+                                                place(r) if r >= 0 else "the end of the run")))
+                if r >= 0:
+                    p = r
                     continue
-                rec.frames.append(CanRecord(float(msg.timestamp), int(msg.arbitration_id),
-                                            bool(msg.is_extended_id), int(msg.dlc),
-                                            bytes(msg.data), f"byte {pos}"))
-        except Exception as exc:
-            rec.problems.append(Problem("corrupted", f"byte {pos}",
-                                        f"BLF container {index}: {exc}; kept "
-                                        f"{len(rec.frames) - before} frames before it"))
-            reader._tail = b""
-        index += 1
+            return
+        _, hsize, hver, size, typ = _OBJ.unpack_from(buf, q)
+        head = {1: _V1.size, 2: _V2.size}.get(hver)
+        if head is None or size < _OBJ.size + head:
+            r = buf.find(b"LOBJ", q + 4)
+            rec.problems.append(Problem("corrupted", place(q), f"BLF object of {size} bytes "
+                                        f"with header version {hver}: not an object; "
+                                        "skipped to " + (place(r) if r >= 0 else
+                                                         "the end of the run"), 1))
+            if r < 0:
+                return
+            p = r
+            continue
+        if q + size > n:             # cut by the end of the run (damage reported after)
+            return
+        body = q + _OBJ.size + head
+        if typ in (_CAN_MESSAGE, _CAN_MESSAGE2) and body + _CAN_MSG.size <= q + size:
+            flags, _, _, ts = (_V1 if hver == 1 else _V2).unpack_from(buf, q + _OBJ.size)
+            _, msg_flags, dlc, can_id, payload = _CAN_MSG.unpack_from(buf, body)
+            if not msg_flags & 0x80:                     # remote frames are not replayed
+                t = float(Decimal(ts) * (_TEN_MICS if flags == 1 else _ONE_NANS)) + \
+                    start_timestamp
+                rec.frames.append(CanRecord(t, can_id & 0x1FFFFFFF, bool(can_id & 0x80000000),
+                                            dlc, payload[:dlc], place(q + size)))
+        elif typ in _MESSAGE_TYPES_OTHER[1:]:
+            fd[0] += 1
+            fd[1] = fd[1] or place(q + size)
+        p = q + size
 
 
 # BLF object types python-can turns into messages; every other type it skips.
