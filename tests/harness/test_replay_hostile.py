@@ -321,3 +321,45 @@ def test_blf_object_of_size_zero_is_reported_and_the_walk_goes_on(tmp_path):
     assert done.returncode == 0, done.stderr[-500:]
     assert done.stdout.strip() == \
         f"49 [('corrupted', 'byte {first} (+{obj - first - 32} inflated)')]"
+
+
+# ---- item 12: text logs -----------------------------------------------------------------
+def _write_trc(path: Path, n: int) -> list[str]:
+    import can
+    with can.Logger(str(path)) as w:
+        for i in range(n):
+            w.on_message_received(can.Message(timestamp=i * 0.001, arbitration_id=0x100,
+                                              is_extended_id=False, data=bytes(8)))
+    return path.read_text().splitlines(keepends=True)
+
+
+def test_trc_cut_inside_its_last_line_is_truncated_at_that_line(tmp_path):
+    """python-can logs the cut line ("TRCReader: Failed to parse message") and drops it:
+    the reader names it as a problem at its line, and python-can says nothing itself."""
+    import logging
+    from odosil.recordings.can_logs import read_can_log
+    f = tmp_path / "x.trc"
+    lines = _write_trc(f, 40)
+    f.write_text("".join(lines)[:-30])
+    seen: list[logging.LogRecord] = []
+    handler = logging.Handler()
+    handler.emit = seen.append
+    logging.getLogger().addHandler(handler)
+    try:
+        rec = read_can_log(f, "trc")
+    finally:
+        logging.getLogger().removeHandler(handler)
+    assert [(p.kind, p.where) for p in rec.problems] == [("truncated", f"line {len(lines)}")]
+    assert len(rec.frames) == 39 and not [r for r in seen if r.levelno >= logging.WARNING]
+
+
+def test_trc_line_python_can_cannot_parse_is_corrupted_at_its_line(tmp_path):
+    from odosil.recordings.can_logs import read_can_log
+    f = tmp_path / "x.trc"
+    lines = _write_trc(f, 40)
+    k = next(i for i, ln in enumerate(lines) if not ln.startswith(";")) + 10
+    lines[k] = lines[k][:30] + "\n"
+    f.write_text("".join(lines))
+    rec = read_can_log(f, "trc")
+    assert [(p.kind, p.where) for p in rec.problems] == [("corrupted", f"line {k + 1}")]
+    assert len(rec.frames) == 39

@@ -20,6 +20,7 @@ Timestamps are the recorder's, in seconds (python-can's float), unchanged here.
 from __future__ import annotations
 
 import io
+import logging
 import math
 from decimal import Decimal
 import struct
@@ -75,17 +76,70 @@ def _classic_frame(msg: "can.Message") -> bool:
             and 0 <= msg.dlc <= 8 and len(msg.data) <= 8)
 
 
+class _Said(logging.Handler):
+    """What python-can's text readers log while a line is read (a TRC line they cannot
+    parse is logged and dropped, not raised): kept with the line it was said at, and
+    not printed (the problem names the line instead)."""
+
+    def __init__(self):
+        super().__init__(logging.INFO)
+        self.feeder: _Lines | None = None
+        self.said: list[tuple[int, int, str]] = []     # (line, level, message)
+
+    def emit(self, record: logging.LogRecord) -> None:
+        if self.feeder is not None:
+            self.said.append((max(self.feeder.lineno, 1), record.levelno, record.getMessage()))
+
+
+_BENIGN = ("Dropping bus info line", "No file version was found")
+
+
 def _read_text(path: Path, fmt: str, rec: Recording) -> None:
+    log = logging.getLogger("can.io")
+    said = _Said()
+    log.addHandler(said)
+    propagate, log.propagate = log.propagate, False
+    try:
+        n_lines, truncated_last = _read_text_lines(path, fmt, rec, said)
+    finally:
+        log.removeHandler(said)
+        log.propagate = propagate
+    lines_with = {int(p.where.split()[1]) for p in rec.problems}
+    for n, level, msg in said.said:
+        if n in lines_with or any(b in msg for b in _BENIGN):
+            continue
+        lines_with.add(n)
+        if truncated_last and n == n_lines:
+            rec.problems.append(Problem("truncated", f"line {n}", "the file ends inside "
+                                        f"this line: its frame is dropped ({msg})", 1))
+        elif level >= logging.WARNING:
+            rec.problems.append(Problem("corrupted", f"line {n}", f"not a {fmt.upper()} "
+                                        f"frame line: {msg}", 1))
+        else:
+            rec.problems.append(Problem("unused", f"line {n}", f"left out: {msg}", 1))
+    if truncated_last and n_lines not in lines_with and not any(
+            fr.where == f"line {n_lines}" for fr in rec.frames[-1:]):
+        rec.problems.append(Problem("truncated", f"line {n_lines}", "the file ends inside "
+                                    "this line (no end of line)", 1))
+    rec.problems.sort(key=lambda p: int(p.where.split()[1]))
+
+
+def _read_text_lines(path: Path, fmt: str, rec: Recording, said: _Said
+                     ) -> tuple[int, bool]:
+    """The lines through python-can's reader; returns (number of lines, whether the last
+    one has no end of line)."""
     raw = path.read_bytes()
     text = raw.decode("utf-8", errors="replace")
     lines = text.splitlines(keepends=True)
     truncated_last = bool(lines) and not lines[-1].endswith(("\n", "\r"))
+    _read_text_lines.n_lines, truncated_last = len(lines), truncated_last
     cls = _TEXT_READERS[fmt]
     preamble: list[str] = []
     start = 0
     header_done = False
     while start < len(lines) or not header_done:
         feeder = _Lines(lines, start, preamble)
+        said.feeder = feeder
         reader = cls(feeder)
         prev = feeder.lineno
         try:
@@ -122,7 +176,7 @@ def _read_text(path: Path, fmt: str, rec: Recording) -> None:
                 # the header itself is unreadable: nothing can be framed
                 rec.problems.append(Problem("corrupted", f"line {n}",
                                             f"unreadable {fmt.upper()} header: {exc}", 0))
-                return
+                return len(lines), truncated_last
             if truncated_last and n == len(lines):
                 rec.problems.append(Problem("truncated", f"line {n}",
                                             "the file ends inside this line", 1))
@@ -131,8 +185,10 @@ def _read_text(path: Path, fmt: str, rec: Recording) -> None:
                                             f"not a {fmt.upper()} frame line "
                                             f"({type(exc).__name__}: {exc})", 1))
             header_done = True
+            if n <= start:           # raised before a line of its own: never loop on it
+                n = start + 1
             start = n
-    return
+    return len(lines), truncated_last
 
 
 _OBJ = struct.Struct("<4sHHII")   # signature, header size, header version, object size, type
