@@ -363,3 +363,40 @@ def test_trc_line_python_can_cannot_parse_is_corrupted_at_its_line(tmp_path):
     rec = read_can_log(f, "trc")
     assert [(p.kind, p.where) for p in rec.problems] == [("corrupted", f"line {k + 1}")]
     assert len(rec.frames) == 39
+
+
+# ---- found by test_replay_properties.py -------------------------------------------------
+def test_recording_beginning_far_after_bench_t_0_of_offset_s_is_refused_at_its_first_record(
+        tmp_path):
+    """A flipped bit in an MF4's start time put every frame 2^48 ns late, which with the
+    export's ``offset_s: 0.0`` made 28 million cycles (a MemoryError): the first record
+    must lie within max_jump_s of bench t = 0."""
+    from odosil.errors import InputErrors
+    with pytest.raises(InputErrors) as exc:
+        _build(tmp_path, _candump(60, t0=281474.97), "time_base: {offset_s: 0.0}\n")
+    [p] = exc.value.problems
+    assert (p.file, p.key_path) == (str(tmp_path / "x.log"), "line 1")
+    assert "within time_base.max_jump_s (10 s) of bench t = 0" in p.expected
+
+
+def test_mf4_damage_asammdf_logs_is_a_problem_of_the_recording_not_text_on_stderr(
+        tmp_path, capfd):
+    import can
+    from odosil.recordings.can_logs import read_can_log
+    f = tmp_path / "x.mf4"
+    with can.Logger(str(f)) as w:
+        for i in range(50):
+            w.on_message_received(can.Message(timestamp=i * 0.001, arbitration_id=0x100,
+                                              is_extended_id=False, data=bytes(8)))
+    data = bytearray(f.read_bytes())
+    at = data.find(b"</HDcomment>")
+    assert at > 0
+    data[at + 10] ^= 1                         # a mismatched tag: the XML does not parse
+    f.write_bytes(bytes(data))
+    capfd.readouterr()
+    rec = read_can_log(f, "mf4")
+    out, err = capfd.readouterr()
+    assert "asammdf" not in err and "asammdf" not in out
+    assert any(p.where == "whole file" and p.detail.startswith("asammdf: ")
+               for p in rec.problems), [p.as_dict() for p in rec.problems]
+    assert len(rec.frames) == 50

@@ -194,9 +194,11 @@ def replay_lcm_log(recording: Path, out_dir: Path, params: Path | None = None,
                 e.args = (f"{recording}: {e}",)
                 raise
             # the runner refused an event of the recording: the recording's place, exit 2
+            said = re.sub(r"^odosil-fw-runner exited \d+: (odosil-fw-runner: )?", "",
+                          str(e).strip()).replace("inputs.lcmlog: ", "")
             raise InputErrors([InputError(recording, place, "an event the firmware's "
-                                          "stream reader accepts", str(e).replace(
-                                              "inputs.lcmlog", "the normalised copy"))])
+                                          "stream reader accepts", f"refused by the runner "
+                                          f"({said}, in the normalised copy)")])
         algorithms = sc.algorithms if sc is not None else ["scmt"]
         wheelsets = sc.tacho_wheelsets if sc is not None else []
         trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", algorithms,

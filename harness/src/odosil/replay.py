@@ -477,10 +477,10 @@ def nothing_usable(rec: Recording, why: str = "") -> None:
              for p in rec.problems[:MAX_PROBLEMS_SHOWN]]
     more = len(rec.problems) - len(shown)
     raise InputErrors(shown + [InputError(
-        rec.file, "", "at least one usable record",
-        ("none" + why + (f" (the first {len(shown)} of {len(rec.problems)} problems "
-                         "above)" if more else " (the problems above)"))
-        if rec.problems else "an empty recording" + why)])
+        rec.file, "", "at least one usable record" + why,
+        ("none" + (f" (the first {len(shown)} of {len(rec.problems)} problems "
+                   "above)" if more else " (the problems above)"))
+        if rec.problems else "none (no record in it)")])
 
 
 def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Built:
@@ -663,6 +663,31 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
             phys_kind.append(sm.kind)
             phys_v.append(sm.values)
     rec.problems.extend(p for _, p in eseq.problems)
+    # the recorded edges (an event log's ODOSIL_GIT) lie on the frames' and samples'
+    # timeline: not more than max_jump_s after its end (a damaged edge time is not a
+    # cycle count)
+    spine = [int(t_ns[checked[keep]].max())] if np.any(keep) else []
+    spine += [int(ts[keep_samples].max())] if np.any(keep_samples) else []
+    if spine and rec_edges:
+        late = [x for x in rec_edges if x.values[2] > max(spine) + jump_ns]
+        if late:
+            rec.problems.append(Problem("jump", late[0].where, f"{len(late)} tachometer "
+                                        "edges more than time_base.max_jump_s after the "
+                                        "last frame or sample: skipped (first here)",
+                                        len(late)))
+            rec_edges = [x for x in rec_edges if x.values[2] <= max(spine) + jump_ns]
+    if "offset_s" in tb:            # the recording must begin near bench t = 0
+        starts = [(int(t_ns[checked[keep]].min()), ft.where(int(checked[keep][0])))
+                  if np.any(keep) else None,
+                  (int(ts[keep_samples].min()), samples[int(np.argmax(keep_samples))].where)
+                  if np.any(keep_samples) else None]
+        starts = [x for x in starts if x is not None]
+        if starts and min(starts)[0] > jump_ns:
+            t0, where0 = min(starts)
+            raise InputErrors([InputError(
+                rec.file, where0, f"a first record within time_base.max_jump_s "
+                f"({tb['max_jump_s']:g} s) of bench t = 0 (time_base.offset_s = "
+                f"{tb['offset_s']!r} in {m.file})", f"one at bench t = {t0 / 1e9:.6f} s")])
     if source == "edges" and rec_edges:
         extra = [[] for _ in range(n_tacho)]
         for s in rec_edges:
@@ -717,10 +742,8 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
 
     if source == "reference_speed":
         if not speed:
-            raise InputErrors([InputError(m.file, "tachometers.source",
-                                          "a recording with speed samples for "
-                                          "reference_speed", "no speed sample in "
-                                          + rec.file)])
+            nothing_usable(rec, f" with speed samples ({m.file}: tachometers.source is "
+                           "reference_speed)")
         edges = [wheel_edges(speed, w["wheel_diameter_m"], w["pulses_per_rev"],
                              d["tachometers"]["direction"],
                              d["tachometers"]["zero_below_accuracy"], ticks * cycle)
@@ -734,8 +757,8 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
     tick_t = np.arange(1, ticks + 1, dtype=np.int64) * cycle
     if src == "recording":
         if not speed:
-            raise InputErrors([InputError(m.file, "reference.source",
-                                          "a recording with speed samples", "none in " + rec.file)])
+            nothing_usable(rec, f" with speed samples ({m.file}: reference.source is "
+                           "recording)")
         reference = _reference_from_speed(speed, d["tachometers"]["direction"], tick_t)
     elif src == "file" or reference_csv is not None:
         reference = read_reference_csv(reference_csv or m.rel(d["reference"]["file"]), tick_t)

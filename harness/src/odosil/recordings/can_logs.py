@@ -19,6 +19,7 @@ Timestamps are the recorder's, in seconds (python-can's float), unchanged here.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import logging
 import math
@@ -94,16 +95,26 @@ class _Said(logging.Handler):
 _BENIGN = ("Dropping bus info line", "No file version was found")
 
 
-def _read_text(path: Path, fmt: str, rec: Recording) -> None:
-    log = logging.getLogger("can.io")
-    said = _Said()
-    log.addHandler(said)
-    propagate, log.propagate = log.propagate, False
+@contextlib.contextmanager
+def _logs_to(handler: logging.Handler, name: str):
+    """While reading, the logger ``name`` (and its children) logs to ``handler`` only:
+    its own handlers (asammdf prints to stderr) and propagation are put back after."""
+    log = logging.getLogger(name)
+    handlers, propagate, level = log.handlers[:], log.propagate, log.level
+    log.handlers, log.propagate = [handler], False
+    if log.level == logging.NOTSET or log.level > logging.INFO:
+        log.setLevel(logging.INFO)
     try:
-        n_lines, truncated_last = _read_text_lines(path, fmt, rec, said)
+        yield
     finally:
-        log.removeHandler(said)
-        log.propagate = propagate
+        log.handlers, log.propagate = handlers, propagate
+        log.setLevel(level)
+
+
+def _read_text(path: Path, fmt: str, rec: Recording) -> None:
+    said = _Said()
+    with _logs_to(said, "can.io"):
+        n_lines, truncated_last = _read_text_lines(path, fmt, rec, said)
     lines_with = {int(p.where.split()[1]) for p in rec.problems}
     for n, level, msg in said.said:
         if n in lines_with or any(b in msg for b in _BENIGN):
@@ -487,6 +498,28 @@ def _blf_table(flags, ts, msg_flags, dlc, can_id, data, start_timestamp: float,
 
 
 def _read_mf4(path: Path, rec: Recording) -> None:
+    """python-can's MF4 reader; what asammdf logs on a damaged file (it logs and goes
+    on) becomes a problem at the record being read (``record N``, or ``whole file`` while
+    the file is opened), not text on stderr."""
+    said = _Said()
+    said.feeder = _Lines([], 0, [])          # lineno: the record being read (0: opening)
+    with _logs_to(said, "asammdf"):
+        _read_mf4_records(path, rec, said.feeder)
+    seen = set()
+    for _, level, msg in said.said:
+        parts = [ln.strip() for ln in msg.splitlines() if ln.strip()]
+        # a logged traceback: its first line and the exception it ends with
+        first = (parts[0] + (" " + parts[-1] if len(parts) > 1 and "Traceback" in msg
+                             else ""))[:300].replace("Traceback (most recent call last):",
+                                                     "exception:") if parts else ""
+        if first in seen:
+            continue
+        seen.add(first)
+        rec.problems.append(Problem("corrupted" if level >= logging.WARNING else "unused",
+                                    "whole file", f"asammdf: {first}", 0))
+
+
+def _read_mf4_records(path: Path, rec: Recording, at: _Lines) -> None:
     try:
         reader = can.MF4Reader(str(path))
     except ImportError as exc:
@@ -500,7 +533,13 @@ def _read_mf4(path: Path, rec: Recording) -> None:
     try:
         for msg in reader:
             i += 1
+            at.lineno = i
             if msg.is_error_frame or msg.is_remote_frame:
+                continue
+            if not _classic_frame(msg):
+                rec.problems.append(Problem("corrupted", f"record {i}", "not a classic CAN "
+                                            "frame (finite time, 11- or 29-bit identifier, "
+                                            "at most 8 bytes)", 1))
                 continue
             rec.frames.append(CanRecord(float(msg.timestamp), int(msg.arbitration_id),
                                         bool(msg.is_extended_id), int(msg.dlc),
@@ -509,7 +548,10 @@ def _read_mf4(path: Path, rec: Recording) -> None:
         rec.problems.append(Problem("corrupted", f"record {i + 1}",
                                     f"MF4 reading stopped: {exc}"))
     finally:
-        reader.stop()
+        try:
+            reader.stop()
+        except Exception:   # a damaged file may fail to close as well
+            pass
 
 
 def read_can_log(path: Path, fmt: str) -> Recording:
