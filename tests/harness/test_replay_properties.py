@@ -22,7 +22,8 @@ imports), limited in address space, and the example checks:
   exist after exit 2, and no staging folder is left beside it.
 
 Default profile: EXAMPLES examples per format (about 45 s on the shared 2-core machine);
-HYPOTHESIS_PROFILE=long: LONG_EXAMPLES per format."""
+HYPOTHESIS_PROFILE=long: LONG_EXAMPLES per format (about 0.4-0.8 s each: an hour);
+ODOSIL_REPLAY_EXAMPLES=N: N per format."""
 
 from __future__ import annotations
 
@@ -41,6 +42,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 REPO = Path(__file__).resolve().parents[2]
 LONG = os.environ.get("HYPOTHESIS_PROFILE") == "long"
 EXAMPLES, LONG_EXAMPLES = 20, 500
+if os.environ.get("ODOSIL_REPLAY_EXAMPLES"):        # an explicit count per format
+    EXAMPLES = LONG_EXAMPLES = int(os.environ["ODOSIL_REPLAY_EXAMPLES"])
 TIME_BOUND_S, TIME_PER_BYTE_S = 20.0, 20e-6       # 20 s + 2 s per 100 kB
 MAX_RSS_MB = 700
 AS_HEADROOM_MB = 1536

@@ -601,7 +601,9 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
                                        "time_base.max_backstep_s: skipped", 1)))
         if np.count_nonzero(off) > MAX_PROBLEMS_SHOWN:
             i = int(sel[off][MAX_PROBLEMS_SHOWN])
-            ordered.append((i, Problem("corrupted", ft.where(i), f"{np.count_nonzero(off) - MAX_PROBLEMS_SHOWN} more such edge frames from here on: skipped", 0)))
+            more = int(np.count_nonzero(off)) - MAX_PROBLEMS_SHOWN
+            ordered.append((i, Problem("corrupted", ft.where(i), f"{more} more such edge "
+                                       "frames from here on: skipped", 0)))
         sel, et = sel[~off], et[~off]
         tacho = ft.data[sel, 0].astype(np.int64)
         code = ft.data[sel, 1].astype(np.int64)

@@ -173,8 +173,9 @@ def _read_text_lines(path: Path, fmt: str, rec: Recording, said: _Said
                 if msg.is_error_frame or msg.is_remote_frame:
                     continue
                 if not _classic_frame(msg):
-                    rec.problems.append(Problem("corrupted", f"line {n}", "not a classic CAN frame (finite "
-                                                "time, 11- or 29-bit identifier, at most 8 bytes)", 1))
+                    rec.problems.append(Problem("corrupted", f"line {n}", "not a classic CAN "
+                                                "frame (finite time, 11- or 29-bit "
+                                                "identifier, at most 8 bytes)", 1))
                     continue
                 rec.frames.append(CanRecord(float(msg.timestamp), int(msg.arbitration_id),
                                             bool(msg.is_extended_id), int(msg.dlc),
