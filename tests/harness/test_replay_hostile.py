@@ -400,3 +400,23 @@ def test_mf4_damage_asammdf_logs_is_a_problem_of_the_recording_not_text_on_stder
     assert any(p.where == "whole file" and p.detail.startswith("asammdf: ")
                for p in rec.problems), [p.as_dict() for p in rec.problems]
     assert len(rec.frames) == 50
+
+
+def test_speed_sample_beyond_twice_the_fastest_train_is_corrupted_not_turned_into_edges(
+        tmp_path):
+    """A sibling of item 2 (an unbounded count from a recorded number): the wheel model
+    makes |v|·t / (quarter pulse) edges, so a speed of 2e6 m/s over a second was 5e8
+    edges in a Python list."""
+    from odosil.recordings import Recording, Sample
+    from odosil.replay import build, load_mapping
+    m = load_mapping(REPO / "vectors" / "replay" / "field-pbl.yaml")
+    rec = Recording(str(tmp_path / "x.csv"), "pbl_csv")
+    for i in range(100):
+        rec.samples.append(Sample(i * 0.01, "accel", (0.0, 0.0, 9.81), f"line {i + 1}"))
+        rec.samples.append(Sample(i * 0.01, "gyro", (0.0, 0.0, 0.0), f"line {i + 1}"))
+    rec.samples.append(Sample(0.5, "speed", (2e6,), "line 200", accuracy=0.1))
+    rec.samples.append(Sample(0.9, "speed", (0.0,), "line 201", accuracy=0.1))
+    rec.samples.sort(key=lambda x: x.t_s)          # in time order, as a recording is
+    b = build(rec, m)
+    assert [(p.kind, p.where) for p in rec.problems] == [("corrupted", "line 200")]
+    assert sum(len(e) for e in b.edges) == 0

@@ -371,6 +371,9 @@ MAX_PROBLEMS_SHOWN = 20
 # Recorder times beyond this are damage: with any offset and drift the bench time stays
 # inside int64 nanoseconds (2**63 ns = 9.2e9 s); 4e9 s is the year 2096 as a Unix time.
 MAX_RECORDER_TIME_S = 4e9
+# A speed sample beyond this is damage (twice the firmware's ODO_CFG_V_MAX_MPS, 125 m/s):
+# the wheel model of tachometers.source reference_speed turns speed into edges.
+MAX_SPEED_MPS = 250.0
 # A run of at most this many records ahead of the timeline, followed by one back on it,
 # is taken as damaged times (time_base.max_jump_s, docs/replay.md).
 MAX_DAMAGED_RUN = 16
@@ -659,7 +662,13 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None) -> Buil
             continue
         tn = int(ts[j])
         if sm.kind == "speed":
-            speed.append((tn, sm.values[0], sm.accuracy, sm.where))
+            v = float(sm.values[0])
+            if not (math.isfinite(v) and abs(v) <= MAX_SPEED_MPS):
+                # the wheel model would make |v|·t/(quarter pulse) edges of it
+                rec.problems.append(Problem("corrupted", sm.where, f"speed sample {v!r} "
+                                            f"m/s: beyond ±{MAX_SPEED_MPS:g} m/s, skipped", 1))
+                continue
+            speed.append((tn, v, sm.accuracy, sm.where))
         elif sm.kind in ("accel", "gyro"):
             phys_t.append(tn)
             phys_kind.append(sm.kind)
