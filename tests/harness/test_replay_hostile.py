@@ -420,3 +420,54 @@ def test_speed_sample_beyond_twice_the_fastest_train_is_corrupted_not_turned_int
     b = build(rec, m)
     assert [(p.kind, p.where) for p in rec.problems] == [("corrupted", "line 200")]
     assert sum(len(e) for e in b.edges) == 0
+
+
+def _stream_with_edges(tmp_path: Path) -> Path:
+    from odosil.recordings.can_logs import read_can_log
+    from odosil.replay import build, load_mapping, write_stream
+    lines = _candump(60).splitlines(keepends=True)
+    for k in (50, 30, 10):                     # three edges, at their frames' times
+        t_ns = round((1.0 + k * 0.005 - 1.0) * 1e9) + 1000
+        lines.insert(k + 1, f"({1.0 + t_ns / 1e9:.6f}) can0 7E0#0002"
+                     + t_ns.to_bytes(6, "little").hex() + "\n")
+    log = tmp_path / "src.log"
+    log.write_text("".join(lines))
+    m = load_mapping(_mapping(tmp_path, "tachometers: {source: edges, wheels: [{}]}\n"
+                                        "time_base: {offset_s: 1.0}\n"))
+    out = tmp_path / "stream.lcmlog"
+    b = build(read_can_log(log, "log"), m)
+    assert b.summary["edges"] == 3
+    write_stream(out, b, m, "log")
+    return out
+
+
+def test_lcm_log_git_event_too_short_for_its_count_is_corrupted_at_its_byte_offset(tmp_path):
+    """Found by test_replay_properties (long run): git_edges_t.decode raises struct.error
+    (not ValueError) on a message shorter than its count says: a traceback, exit 1."""
+    from odosil.recordings.lcm_logs import read_lcm_log
+    rec = _stream_with_edges(tmp_path)
+    buf = bytearray(rec.read_bytes())
+    git = [e for e in _events(bytes(buf)) if buf[e[0] + 28:e[0] + 28 + e[1]] == b"ODOSIL_GIT"]
+    at, chlen, _ = git[3]
+    struct.pack_into(">i", buf, at + 28 + chlen + 17, 1000)     # n: 1000 edges
+    rec.write_bytes(bytes(buf))
+    r = read_lcm_log(rec)
+    assert [(p.kind, p.where) for p in r.problems] == [("corrupted", f"byte {at}")]
+
+
+def test_lcm_log_without_mapping_with_a_damaged_message_fingerprint_exits_2_at_its_offset(
+        tmp_path, runner):
+    """Found by test_replay_properties (long run): a flipped bit in an ODOSIL_TRUTH or
+    ODOSIL_TICK message passed the runner and failed in the trace reader, naming the
+    staging copy ("no ODOSIL_TRUTH for cycle 1", or a ValueError traceback)."""
+    rec = _stream(tmp_path)
+    buf = bytearray(rec.read_bytes())
+    tick = [e for e in _events(bytes(buf))
+            if buf[e[0] + 28:e[0] + 28 + e[1]] == b"ODOSIL_TICK"][5]
+    buf[tick[0] + 28 + tick[1] + 3] ^= 0x10
+    rec.write_bytes(bytes(buf))
+    (tmp_path / "fw.params").write_text(PARAMS)
+    done = _odosil(["replay", str(rec), "--params", "fw.params", "--out", "o"], tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert f"{rec}: byte {tick[0]}: " in done.stderr and "not a tick_t" in done.stderr
+    assert ".partial-" not in done.stderr and "Traceback" not in done.stderr

@@ -23,6 +23,8 @@ import struct
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from . import lcmtypes, paths
 from .errors import InputError, InputErrors, RunError
 from .recordings import Problem
@@ -49,6 +51,9 @@ def is_input_channel(channel: str) -> bool:
             and not channel.startswith(NOT_INPUT_PREFIXES) and not channel.endswith("_TX"))
 
 
+_STREAM_TYPES = {lcmtypes.CH_HEADER: "header_t", lcmtypes.CH_CAN0: "can_frame_t",
+                 lcmtypes.CH_GIT: "git_edges_t", lcmtypes.CH_BALISE: "balise_t",
+                 lcmtypes.CH_TRUTH: "truth_t", lcmtypes.CH_TICK: "tick_t"}
 _RUNNER_OFFSET = re.compile(r"byte offset (\d+)")
 
 
@@ -91,6 +96,19 @@ def normalise_stream(recording: Path, out: Path,
             problems.append(Problem("corrupted", f"byte {int(ev.pos[sel[0]])}",
                                     f"channel name {raw[:40]!r} is not printable ASCII "
                                     f"({sel.size} events)", int(sel.size)))
+    # the event-stream channels' messages begin with their type's fingerprint: one that
+    # does not is damaged (checked here, at its offset, not later by the trace reader)
+    for ch, typ in _STREAM_TYPES.items():
+        idx = ev.of(ch)
+        if not idx.size:
+            continue
+        fp = getattr(t, typ)._get_packed_fingerprint()
+        short = ev.size[idx] < 16
+        head = ev.rows(idx[~short], 8)
+        bad = idx[~short][~np.all(head == np.frombuffer(fp, dtype=np.uint8), axis=1)]
+        for i in np.sort(np.concatenate((idx[short], bad)))[:20].tolist():
+            problems.append(Problem("corrupted", f"byte {int(ev.pos[i])}", f"{ch} event: "
+                                    f"not a {typ} (its size or fingerprint)", 1))
     if problems:
         # The runner needs whole cycles in order: a damaged log is refused, every problem
         # at its byte offset in the recording (a mapping replays what is readable).
@@ -201,8 +219,14 @@ def replay_lcm_log(recording: Path, out_dir: Path, params: Path | None = None,
                                           f"({said}, in the normalised copy)")])
         algorithms = sc.algorithms if sc is not None else ["scmt"]
         wheelsets = sc.tacho_wheelsets if sc is not None else []
-        trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", algorithms,
-                           wheelsets, expect_cycle_ns=sc.cycle_ns if sc is not None else None)
+        try:
+            trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", algorithms,
+                               wheelsets,
+                               expect_cycle_ns=sc.cycle_ns if sc is not None else None)
+        except (RunError, ValueError, struct.error) as e:   # a message that does not decode
+            said = str(e).replace(str(tmp / "inputs.lcmlog"), "the normalised copy")
+            raise InputErrors([InputError(recording, "", "an odosil event stream whose "
+                                          "messages decode", f"{type(e).__name__}: {said}")])
         write_npz(tmp / "trace.npz", trace)
         result = {"recording": str(recording), "format": "lcmlog", **info,
                   "scenario": str(scenario) if scenario is not None else None,

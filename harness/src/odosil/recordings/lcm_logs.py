@@ -290,7 +290,7 @@ def read_lcm_log(path: Path) -> Recording:
         where = f"byte {int(ev.pos[i])}"
         try:
             g = t.git_edges_t.decode(ev.data(int(i)))
-        except ValueError as exc:
+        except (ValueError, struct.error) as exc:    # a short message: struct.error
             rec.problems.append(Problem("corrupted", where, f"undecodable: {exc}", 1))
             continue
         for et, code in zip(g.edge_t_ns, g.edge):
