@@ -21,7 +21,8 @@ imports), limited in address space, and the example checks:
 - the output folder holds only the documented outputs (docs/replay.md), or does not
   exist after exit 2, and no staging folder is left beside it.
 
-Default profile: EXAMPLES examples per format (about 45 s on the shared 2-core machine);
+Default profile: EXAMPLES examples per format (50-65 s on the shared 2-core machine at
+load 4-7);
 HYPOTHESIS_PROFILE=long: LONG_EXAMPLES per format (about 0.4-0.8 s each: an hour);
 ODOSIL_REPLAY_EXAMPLES=N: N per format."""
 
