@@ -108,3 +108,64 @@ uint8_t algo_direction(float v_mps, uint8_t at_rest)
     }
     return d;
 }
+
+/* x brought into [1, 4) by even powers of two (each step halves the exponent range that is
+   left), its root's scale r by their square roots: exact in float. */
+static float algo_sqrt_scale(float x, float *r)
+{
+    float m = x;
+    float s = 1.0f;
+    uint32_t i;
+    static const float big[6] = {1.8446744e19f, 4294967296.0f, 65536.0f, 256.0f, 16.0f, 4.0f};
+    static const float root[6] = {4294967296.0f, 65536.0f, 256.0f, 16.0f, 4.0f, 2.0f};
+    if (m < (1.0f / 1.8446744e19f))
+    {
+        m *= 1.8446744e19f; /* 2^64: the subnormal range needs it twice */
+        s *= (1.0f / 4294967296.0f);
+    }
+    for (i = 0U; i < 6U; i++)
+    {
+        if (m >= big[i])
+        {
+            m *= (1.0f / big[i]);
+            s *= root[i];
+        }
+        if (m < (1.0f / big[i]))
+        {
+            m *= big[i];
+            s *= (1.0f / root[i]);
+        }
+    }
+    if (m < 1.0f)
+    {
+        m *= 4.0f;
+        s *= 0.5f;
+    }
+    *r = s;
+    return m;
+}
+
+float algo_sqrt_upper(float x)
+{
+    float y = 0.0f;
+    if (x > 0.0f)
+    {
+        if (x < 1.0e38f)
+        {
+            float r;
+            const float m = algo_sqrt_scale(x, &r);
+            uint32_t i;
+            y = (m + 2.0f) * (1.0f / 3.0f);
+            for (i = 0U; i < 3U; i++)
+            {
+                y = 0.5f * (y + (m / y));
+            }
+            y = (y * r) * 1.001f;
+        }
+        else
+        {
+            y = x;
+        }
+    }
+    return y;
+}

@@ -1,5 +1,6 @@
-/* algo.h - pieces shared by the estimators (scmt_, ins_): argument checks, the per-step scan of
- * the axle measurements, direction of motion, rounding of distances. Internal to the core. */
+/* algo.h - pieces shared by the estimators (scmt_, ins_) and the tachometer module (git_):
+ * argument checks, the per-step scan of the axle measurements, direction of motion, rounding
+ * of distances, the square-root bound. Internal to the core. */
 #ifndef ODO_ALGO_H
 #define ODO_ALGO_H
 
@@ -25,6 +26,14 @@ static inline int64_t algo_ceil_um(float d_m)
     }
     return r;
 }
+
+/** An upper bound of sqrt(x), at most 0.1 % above it, for 0 < x < 1e38 (x itself beyond, which
+    is >= its root); 0 for x <= 0 or NaN. No libm in the core: x is brought into [1, 4) by exact
+    powers of 4 (its root by the same powers of 2), where three Newton steps from the chord
+    (m + 2)/3 (at most 6 % low: 1.7e-3, 1.4e-6, 1e-12) leave less than a float's rounding (each
+    step lands at or above the root); the result is then raised by 0.1 % so that rounding never
+    leaves it below. Cannot fail. */
+float algo_sqrt_upper(float x);
 
 /** One edge [m] of the largest wheel the parameter block's diameter tolerance admits, for an edge
     length len_m of the nominal wheel. Cannot fail. */

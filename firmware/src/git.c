@@ -9,6 +9,7 @@
  */
 #include <stddef.h>
 #include "git.h"
+#include "algo.h"
 #include "odo_config.h"
 
 #define GIT_PI 3.14159265f
@@ -29,20 +30,6 @@ float git_edge_length_m(float wheel_diameter_m, uint32_t pulses_per_rev)
 static float git_absf(float x)
 {
     return (x < 0.0f) ? -x : x;
-}
-
-/* Square root of x > 0 by a fixed number of Newton steps from above (no libm in the core).
-   Starting at max(x, 1) >= sqrt(x), the iterates decrease monotonically towards sqrt(x);
-   the result is then raised by 0.1 % so that rounding never leaves it below the root. */
-static float git_sqrt_upper(float x)
-{
-    float y = (x > 1.0f) ? x : 1.0f;
-    uint32_t i;
-    for (i = 0U; i < 40U; i++)
-    {
-        y = 0.5f * (y + (x / y));
-    }
-    return y * 1.001f;
 }
 
 /* Fastest current speed compatible with no edge for tau_us, the train's acceleration being
@@ -88,7 +75,7 @@ static float git_first_edge_bound(const git_state_t *g, uint32_t k_u, uint32_t t
     const float k = (float)k_u;
     const float tau = (float)tau_us * 1.0e-6f;
     const float a_dt = a * ((float)dt_us * 1.0e-6f);
-    float bound = git_sqrt_upper((2.0f * a) * ((k + 2.0f) * len));
+    float bound = algo_sqrt_upper((2.0f * a) * ((k + 2.0f) * len));
     if (tau > 0.0f)
     {
         const float b = (((k + 1.0f) * len) / tau) + ((0.5f * a) * tau);
@@ -119,7 +106,7 @@ odo_status_t git_init(git_state_t *g, const odo_tacho_params_t *p, const odo_hal
         return ODO_E_PARAM_RANGE;
     }
     g->edge_length_m = len;
-    g->rest_bound_mps = git_sqrt_upper(2.0f * ODO_CFG_ADHESION_ACCEL_MPS2 * len);
+    g->rest_bound_mps = algo_sqrt_upper(2.0f * ODO_CFG_ADHESION_ACCEL_MPS2 * len);
     {
         const float len_nm = (len * 1.0e9f) + 0.5f;
         g->edge_length_nm = (uint32_t)len_nm;

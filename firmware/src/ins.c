@@ -107,26 +107,6 @@ static float ins_cos(float x)
     return 1.0f - ((y2 / 2.0f) * (1.0f - ((y2 / 12.0f) * (1.0f - ((y2 / 30.0f) * (1.0f - (y2 / 56.0f)))))));
 }
 
-/* Square root from above (no libm in the core): Newton from max(x, 1) decreases monotonically
-   to sqrt(x); 24 steps reach float precision for x < 1e7; raised by 0.1 % against rounding. */
-static float ins_sqrt_upper(float x)
-{
-    float y = (x > 1.0f) ? x : 1.0f;
-    if (!(x > 0.0f))
-    {
-        y = 0.0f;
-    }
-    else
-    {
-        uint32_t i;
-        for (i = 0U; i < 24U; i++)
-        {
-            y = 0.5f * (y + (x / y));
-        }
-    }
-    return y * 1.001f;
-}
-
 static bool ins_finite(float x)
 {
     return (x == x) && (x < 3.0e38f) && (x > -3.0e38f);
@@ -274,32 +254,45 @@ static bool ins_update_consider(ins_state_t *s, const float h[INS_N], float nu, 
     bool ok = false;
     uint32_t i;
     uint32_t j;
-    for (i = 0U; i < INS_N; i++)
+    uint32_t nz[INS_N] = {0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U}; /* the states h measures (one to three) */
+    uint32_t n = 0U;
+    for (j = 0U; j < INS_N; j++)
     {
-        float acc = 0.0f;
-        for (j = 0U; j < INS_N; j++)
+        if (h[j] != 0.0f)
         {
-            acc += s->P[i][j] * h[j];
+            nz[n] = j;
+            n++;
         }
-        ph[i] = acc;
     }
     for (i = 0U; i < INS_N; i++)
     {
-        sv += h[i] * ph[i];
+        float acc = 0.0f;
+        for (j = 0U; j < n; j++)
+        {
+            acc += s->P[i][nz[j]] * h[nz[j]];
+        }
+        ph[i] = acc;
+    }
+    for (j = 0U; j < n; j++)
+    {
+        sv += h[nz[j]] * ph[nz[j]];
     }
     if ((sv > 0.0f) && ((nu * nu) <= ((gate_sigma * gate_sigma) * sv)))
     {
         float dx[INS_N];
+        float w[INS_N]; /* ph - sv kg: 0 for a corrected state, ph for a consider state */
         for (i = 0U; i < INS_N; i++)
         {
             kg[i] = ((consider & (1UL << i)) != 0U) ? 0.0f : (ph[i] / sv);
             dx[i] = kg[i] * nu;
+            w[i] = ((consider & (1UL << i)) != 0U) ? ph[i] : 0.0f;
         }
+        /* P - K ph' - ph K' + sv K K' = P - K w' - ph K' */
         for (i = 0U; i < INS_N; i++)
         {
             for (j = i; j < INS_N; j++)
             {
-                const float pij = ((s->P[i][j] - (kg[i] * ph[j])) - (ph[i] * kg[j])) + ((sv * kg[i]) * kg[j]);
+                const float pij = (s->P[i][j] - (kg[i] * w[j])) - (ph[i] * kg[j]);
                 s->P[i][j] = pij;
                 s->P[j][i] = pij;
             }
@@ -524,7 +517,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
            of its balise calibration), as in the interval (a wheel 13 % larger than
            configured, tolerance 16 %, was taken as sliding from the first cycles on) */
         const float k_box = tol_d + algo_absf(s->k[i]);
-        const float k_cal = q->interval_sigma * ins_sqrt_upper(s->P[ki][ki]);
+        const float k_cal = q->interval_sigma * algo_sqrt_upper(s->P[ki][ki]);
         const float k_b = (k_cal < k_box) ? k_cal : k_box;
         const float tol = (in->imu_ok ? (q->gate_sigma * sig) : sig) + (algo_absf(pred) * k_b);
         if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
@@ -711,8 +704,8 @@ static void ins_scale_bounds(const ins_state_t *s, float tol, ins_scale_bounds_t
     b->pmm = 0.25f * ((a + (2.0f * c)) + d);
     b->phh = 0.25f * ((a - (2.0f * c)) + d);
     b->pmh = 0.25f * (a - d);
-    cal_m = s->prm.interval_sigma * ins_sqrt_upper(b->pmm);
-    cal_h = s->prm.interval_sigma * ins_sqrt_upper(b->phh);
+    cal_m = s->prm.interval_sigma * algo_sqrt_upper(b->pmm);
+    cal_h = s->prm.interval_sigma * algo_sqrt_upper(b->phh);
     b->bm = (cal_m < box) ? cal_m : box;
     b->bh = (cal_h < box) ? cal_h : box;
 }
@@ -779,7 +772,7 @@ static bool ins_rest_plausible(ins_state_t *s, const ins_input_t *in, const odo_
     ok = (s->v_wheel_last_mps <= rest);
     if (!ok)
     {
-        const float sd = (s->prm.interval_sigma * ins_sqrt_upper(s->P[INS_V][INS_V])) + s->creep_v_mps;
+        const float sd = (s->prm.interval_sigma * algo_sqrt_upper(s->P[INS_V][INS_V])) + s->creep_v_mps;
         const float excess = algo_absf(s->v) + sd;
         if (s->still_us == 0U)
         {
@@ -1004,7 +997,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             ins_rest_plausible(s, in, p) &&
             (algo_absf(s->a) < (s->prm.zupt_accel_mps2 +
                                (s->prm.gate_sigma *
-                                ins_sqrt_upper(ins_accel_var(s))))))
+                                algo_sqrt_upper(ins_accel_var(s))))))
         {
             float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
             zupt = ins_update_consider(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma,
@@ -1120,10 +1113,10 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         ins_scale_bounds(s, p->wheel_diameter_tolerance, &sb);
         ins_scale_split(s, &sb, INS_S, &var_s, &det_s);
         ins_scale_split(s, &sb, INS_V, &var_v, &det_v);
-        half_um = ((algo_ceil_um((s->prm.interval_sigma * ins_sqrt_upper(var_s)) + det_s) + s->extra_um) +
+        half_um = ((algo_ceil_um((s->prm.interval_sigma * algo_sqrt_upper(var_s)) + det_s) + s->extra_um) +
                    s->creep_um) +
                   algo_ceil_um(algo_largest_edge_m(len, p));
-        sd_v = ((s->prm.interval_sigma * ins_sqrt_upper(var_v)) + det_v) + s->creep_v_mps;
+        sd_v = ((s->prm.interval_sigma * algo_sqrt_upper(var_v)) + det_v) + s->creep_v_mps;
     }
     r->d_est_um = s->s_um;
     r->d_min_um = s->s_um - half_um;

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <cmocka.h>
 #include "git.h"
+#include "algo.h"
 #include "odo_config.h"
 #include "fake_hal.h"
 
@@ -406,9 +407,40 @@ static void test_git_null_arguments_rejected(void **s)
     assert_int_equal(git_update(NULL, &cap, 0U, 1U, &m), ODO_E_NULL);
 }
 
+/* Requirement: the core's square-root bound (algo_sqrt_upper, the rest bound of git and the
+   interval terms of ins) lies between the root and 0.11 % above it over the whole float range,
+   subnormals included, checked against the C library's correctly rounded sqrt in double. */
+static void test_sqrt_upper_bounds_the_root_from_above_within_0_11_percent(void **s)
+{
+    (void)s;
+    assert_true(algo_sqrt_upper(0.0f) == 0.0f);
+    assert_true(algo_sqrt_upper(-1.0f) == 0.0f);
+    assert_true(algo_sqrt_upper(NAN) == 0.0f);
+    for (int e = -149; e < 127; e++)
+    {
+        for (int k = 0; k < 64; k++)
+        {
+            const float x = ldexpf(1.0f + ((float)k / 64.0f), e);
+            const double root = sqrt((double)x);
+            const double y = (double)algo_sqrt_upper(x);
+            if (x >= 1.0e38f)
+            {
+                assert_true(y >= root);
+                continue;
+            }
+            if (!((y >= root) && (y <= (root * 1.0011))))
+            {
+                print_error("x = %g: %.9g, root %.9g\n", (double)x, y, root);
+            }
+            assert_true((y >= root) && (y <= (root * 1.0011)));
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sqrt_upper_bounds_the_root_from_above_within_0_11_percent),
         cmocka_unit_test(test_git_edge_length_is_pi_d_over_4n),
         cmocka_unit_test(test_git_speed_from_edge_times_at_constant_speed),
         cmocka_unit_test(test_git_distance_counts_edges),
