@@ -788,16 +788,30 @@ static bool ins_rest_plausible(ins_state_t *s, const ins_input_t *in, const odo_
 
 /* A distance [m] as whole micrometres rounded down (up), less (plus) the float's own rounding:
    the carried bounds only ever widen by rounding. */
+static float ins_um_finite(float d_m)
+{
+    float um = d_m * 1.0e6f;
+    if (!(um > -1.0e15f))
+    {
+        um = -1.0e15f; /* NaN too: no float-to-integer overflow (the report is then wide) */
+    }
+    if (um > 1.0e15f)
+    {
+        um = 1.0e15f;
+    }
+    return um;
+}
+
 static int64_t ins_um_down(float d_m)
 {
-    const float um = d_m * 1.0e6f;
+    const float um = ins_um_finite(d_m);
     return (int64_t)(um - ((algo_absf(um) * 2.4e-7f) + 1.0f)) - 1;
 }
 
 static int64_t ins_um_up(float d_m)
 {
-    const float um = d_m * 1.0e6f;
-    return (int64_t)(um + ((algo_absf(um) * 2.4e-7f) + 1.0f)) + 1;
+    const float um = ins_um_finite(-d_m);
+    return -((int64_t)(um - ((algo_absf(um) * 2.4e-7f) + 1.0f)) - 1);
 }
 
 /* The report by construction. The filter's intervals rest on its covariance, which is right only
