@@ -2,17 +2,22 @@
 
 Exit status: 0 all passed, 1 a scored criterion failed (or a run did not finish),
 2 bad input or usage (one line per problem: ``FILE: KEY.PATH: expected ..., got ...``)
-or a bench that is not built.
+or a bench that is not built; 128 + N when stopped by signal N: 130 SIGINT (Ctrl-C),
+143 SIGTERM, 129 SIGHUP. The three are handled alike: the command's child processes
+(plant, runner, warm workers and their runs) are killed and reaped and its staging
+folders removed before it exits; a campaign's or a search's store keeps every run that
+finished, for ``--resume``.
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
 from . import __version__
-from .errors import EXIT_BAD_INPUT, InputErrors, OdosilError
+from .errors import EXIT_BAD_INPUT, EXIT_SIGNAL_BASE, InputErrors, OdosilError, Terminated
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -330,8 +335,46 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+
+
+def _on_stop_signal(signum: int, frame: object) -> None:
+    """SIGTERM, SIGHUP: raise :class:`Terminated` in the main thread, once; a second
+    stop signal (or SIGINT) while the first is being cleaned up is ignored, so that the
+    clean-up itself is not interrupted."""
+    for sig in STOP_SIGNALS + (signal.SIGINT,):
+        signal.signal(sig, signal.SIG_IGN)
+    raise Terminated(signum)
+
+
+def install_stop_signals() -> dict:
+    """SIGTERM and SIGHUP end the command as SIGINT does; returns the handlers they
+    replace (with SIGINT's), for :func:`restore_signals`. Nothing outside the main
+    thread (signal handlers can be set there only)."""
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    old = {sig: signal.getsignal(sig) for sig in STOP_SIGNALS + (signal.SIGINT,)}
+    for sig in STOP_SIGNALS:
+        signal.signal(sig, _on_stop_signal)
+    return old
+
+
+def restore_signals(old: dict) -> None:
+    for sig, handler in old.items():
+        signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    old = install_stop_signals()
+    try:
+        return _main(args)
+    finally:
+        restore_signals(old)
+
+
+def _main(args: argparse.Namespace) -> int:
     try:
         return int(args.func(args))
     except InputErrors as exc:
@@ -341,9 +384,13 @@ def main(argv: list[str] | None = None) -> int:
     except OdosilError as exc:
         print(f"odosil {args.command}: {exc}", file=sys.stderr)
         return exc.exit_code
+    except Terminated as exc:
+        name = signal.Signals(exc.signum).name
+        print(f"odosil {args.command}: stopped by {name}", file=sys.stderr)
+        return EXIT_SIGNAL_BASE + exc.signum
     except KeyboardInterrupt:
         print(f"odosil {args.command}: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_SIGNAL_BASE + signal.SIGINT
 
 
 if __name__ == "__main__":  # pragma: no cover

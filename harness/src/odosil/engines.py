@@ -49,6 +49,8 @@ from .errors import InputError, InputErrors
 
 LOG_TAIL_LINES = 40
 PARENT_POLL_S = 0.5
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+STOP_WAIT_S = 10.0   # how long a stopped worker has to end its run before SIGKILL
 _LIVE: set[int] = set()          # process groups of the runs in progress (this process)
 _LIVE_LOCK = threading.Lock()
 
@@ -59,6 +61,27 @@ def kill_live_runs() -> None:
         pids = list(_LIVE)
     for pid in pids:
         _kill_group(pid)
+
+
+def stop_workers(workers: list["WarmWorker"], wait_s: float = STOP_WAIT_S) -> None:
+    """SIGTERM each worker: it kills its run in progress (child, plant, runner), waits
+    for it and removes its staging folder, then exits; one that has not exited within
+    ``wait_s`` is SIGKILLed with its group."""
+    for w in workers:
+        try:
+            os.kill(w.proc.pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+    deadline = time.monotonic() + wait_s
+    for w in workers:
+        try:
+            w.proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            _kill_group(w.proc.pid)
+            try:
+                w.proc.wait(timeout=wait_s)
+            except subprocess.TimeoutExpired:
+                pass
 
 
 def _kill_group(pid: int) -> None:
@@ -113,6 +136,35 @@ def run_task(spec: dict) -> dict:
     return answer
 
 
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` exists and is not a zombie."""
+    try:
+        with open(f"/proc/{pid}/stat", "rb") as fh:
+            stat = fh.read()
+    except OSError:
+        return False
+    return stat[stat.rfind(b")") + 2:][:1] != b"Z"
+
+
+def _end_orphaned_run(spec: dict, run_pid: int | None,
+                      wait_s: float = STOP_WAIT_S) -> None:
+    """After its worker died: SIGKILL the run's process group (its child, plant and
+    runner, orphaned now; the child would kill them itself within PARENT_POLL_S), wait
+    until the child is gone, and remove its staging folder ``runs/.ID.partial-PID``, so
+    that the run recorded as an error leaves nothing behind."""
+    if run_pid is None:
+        return
+    try:
+        if os.getpgid(run_pid) == run_pid:
+            os.killpg(run_pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    deadline = time.monotonic() + wait_s
+    while _alive(run_pid) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    _remove_staging(Path(spec["runs_dir"]), spec["id"], run_pid)
+
+
 def _run_on(worker: "WarmWorker", spec: dict) -> tuple[dict, bool]:
     """Run ``spec`` on ``worker``: (the answer, whether the worker is still usable). A
     worker that died (killed, out of memory) makes the run an error."""
@@ -125,6 +177,7 @@ def _run_on(worker: "WarmWorker", spec: dict) -> tuple[dict, bool]:
         return answer, True
     tail = worker.log_tail()
     code = worker.kill()
+    _end_orphaned_run(spec, getattr(worker, "run_pid", None))
     return ({"record": _error(spec, f"the warm worker running it died (exit {code})"
                                     + (f"; log:\n{tail}" if tail else "")),
              "log_tail": tail, "wall_s": None, "pipeline_s": None}, False)
@@ -144,13 +197,15 @@ class WarmWorker:
     run no other thread (:func:`can_fork`): the worker then starts warm at the cost of a
     fork. Either way it runs the same loop (:func:`_serve_loop`).
 
-    Protocol: one JSON spec per line on stdin, one JSON answer per line on stdout.
+    Protocol: one JSON spec per line on stdin; on stdout, per run, a line
+    ``{"run_pid": PID}`` once the run's child is forked, then its JSON answer line.
     """
 
     def __init__(self, env: dict, fork: bool = False):
         full = dict(os.environ)
         full.update(env)
         self.key = json.dumps(env, sort_keys=True)
+        self.run_pid: int | None = None   # the child of the run in progress
         self.stderr = tempfile.TemporaryFile()
         if fork:
             self.proc: Any = _ForkedProcess(env, self.stderr)
@@ -162,17 +217,26 @@ class WarmWorker:
             _LIVE.add(self.proc.pid)
 
     def call(self, spec: dict) -> dict | None:
-        """Send one run, wait for its answer; None if the worker died."""
+        """Send one run, wait for its answer; None if the worker died. The worker first
+        tells the pid of the run's child (``run_pid``: it leads the run's process group
+        and names its staging folder), so that the run can be ended and its staging
+        folder removed if the worker dies (:func:`_end_orphaned_run`)."""
         assert self.proc.stdin is not None and self.proc.stdout is not None
+        self.run_pid = None
         try:
             self.proc.stdin.write((json.dumps(spec) + "\n").encode())
             self.proc.stdin.flush()
         except (BrokenPipeError, OSError):
             return None
-        line = self.proc.stdout.readline()
-        if not line:
-            return None
-        return json.loads(line)
+        while True:
+            line = self.proc.stdout.readline()
+            if not line:
+                return None
+            message = json.loads(line)
+            if "run_pid" in message:
+                self.run_pid = int(message["run_pid"])
+                continue
+            return message
 
     def log_tail(self) -> str:
         self.stderr.seek(0)
@@ -259,7 +323,7 @@ class _ForkedProcess:
                 os.dup2(stderr.fileno(), 2)
                 os.close(spec_r)
                 os.close(answer_w)
-                for sig in (signal.SIGINT, signal.SIGTERM):
+                for sig in (signal.SIGINT,) + STOP_SIGNALS:
                     signal.signal(sig, signal.SIG_DFL)
                 os.environ.update(env)
                 # fresh text streams on the log: the inherited ones may be anything (a
@@ -365,6 +429,9 @@ def _run_child(spec: dict, result_fd: int, log_fd: int) -> None:
     code = 70
     try:
         os.setsid()
+        for sig in STOP_SIGNALS:
+            signal.signal(sig, signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
         devnull = os.open(os.devnull, os.O_RDONLY)
         os.dup2(devnull, 0)
         os.dup2(log_fd, 1)
@@ -393,8 +460,13 @@ def _run_child(spec: dict, result_fd: int, log_fd: int) -> None:
         os._exit(code)
 
 
-def _serve_one(spec: dict, live: list[int]) -> dict:
-    """Fork the run of ``spec``, wait for it within its timeout; the answer."""
+def _serve_one(spec: dict, live: list[int], specs: dict[int, dict] | None = None,
+               started_run: Any = None) -> dict:
+    """Fork the run of ``spec``, wait for it within its timeout; the answer. ``live``
+    (and ``specs``, by pid) hold the run while it is in progress; ``started_run(pid)``
+    is called once it is forked."""
+    if specs is None:
+        specs = {}
     runs_dir = Path(spec["runs_dir"])
     timeout = spec.get("timeout_s")
     started = time.monotonic()
@@ -402,12 +474,21 @@ def _serve_one(spec: dict, live: list[int]) -> dict:
     r, w = os.pipe()
     sys.stdout.flush()
     sys.stderr.flush()
-    pid = os.fork()
-    if pid == 0:
-        os.close(r)
-        _run_child(spec, w, log.fileno())
-    os.close(w)
-    live.append(pid)
+    # no stop signal between the fork and the run's registration: the worker's handler
+    # must know every run it has to end
+    signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    try:
+        pid = os.fork()
+        if pid == 0:
+            os.close(r)
+            _run_child(spec, w, log.fileno())
+        os.close(w)
+        specs[pid] = spec
+        live.append(pid)
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
+    if started_run is not None:
+        started_run(pid)
     chunks: list[bytes] = []
     reason = None
     deadline = None if timeout is None else started + timeout
@@ -433,6 +514,7 @@ def _serve_one(spec: dict, live: list[int]) -> dict:
             pass
     _, status = os.waitpid(pid, 0)
     live.remove(pid)
+    specs.pop(pid, None)
     wall = time.monotonic() - started
     log.seek(0)
     text = log.read().decode("utf-8", errors="replace")
@@ -451,6 +533,10 @@ def _serve_one(spec: dict, live: list[int]) -> dict:
         return {"record": answer["record"], "log_tail": _tail(text),
                 "wall_s": wall, "pipeline_s": answer.get("pipeline_s"),
                 "timings": answer.get("timings")}
+    try:  # what is left of its group (its plant and runner, if it died alone)
+        os.killpg(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
     staged = _staged_logs(runs_dir, spec["id"], pid)
     _remove_staging(runs_dir, spec["id"], pid)
     tail = "\n".join(x for x in (_tail(text), staged) if x)
@@ -459,10 +545,31 @@ def _serve_one(spec: dict, live: list[int]) -> dict:
             "pipeline_s": None}
 
 
+def _end_runs(live: list[int], specs: dict[int, dict]) -> None:
+    """SIGKILL the process group of each run in ``live`` (its child, plant and runner),
+    wait until each child is gone, and remove its staging folder."""
+    for pid in list(live):
+        try:
+            os.killpg(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    for pid in list(live):
+        try:
+            os.waitpid(pid, 0)
+        except ChildProcessError:
+            pass
+        spec = specs.get(pid)
+        if spec is not None:
+            _remove_staging(Path(spec["runs_dir"]), spec["id"], pid)
+
+
 def _serve_loop(inp: Any, out: Any) -> int:
     """The worker: one run per JSON line of ``inp``, its answer as a JSON line on
-    ``out``, until ``inp`` ends; it dies (killing its run) if its parent goes away."""
+    ``out``, until ``inp`` ends; it dies (killing its run) if its parent goes away.
+    SIGTERM or SIGHUP (sent by the engine when its command is stopped) kill the run in
+    progress and remove its staging folder before the worker exits 128 + the signal."""
     live: list[int] = []
+    specs: dict[int, dict] = {}
 
     def orphaned() -> None:
         for pid in list(live):
@@ -472,11 +579,23 @@ def _serve_loop(inp: Any, out: Any) -> int:
                 pass
         os._exit(1)
 
+    def stopped(signum: int, frame: object) -> None:
+        for sig in STOP_SIGNALS:
+            signal.signal(sig, signal.SIG_IGN)
+        _end_runs(live, specs)
+        os._exit(128 + signum)
+
+    def started_run(pid: int) -> None:
+        out.write(json.dumps({"run_pid": pid}) + "\n")
+        out.flush()
+
+    for sig in STOP_SIGNALS:
+        signal.signal(sig, stopped)
     _watch_parent(orphaned)
     for line in inp:
         if not line.strip():
             continue
-        answer = _serve_one(json.loads(line), live)
+        answer = _serve_one(json.loads(line), live, specs, started_run=started_run)
         out.write(json.dumps(answer) + "\n")
         out.flush()
     return 0
@@ -548,6 +667,7 @@ class LocalEngine:
         except BaseException:  # interrupted (Ctrl-C, SIGTERM): stop the runs in progress
             stopping.set()
             pool.shutdown(wait=False, cancel_futures=True)
+            stop_workers(list(started))
             kill_live_runs()
             self._started = []
             raise

@@ -14,6 +14,7 @@ from pathlib import Path
 EXIT_PASSED = 0
 EXIT_FAILED = 1        # a scored criterion failed (or the run did not finish)
 EXIT_BAD_INPUT = 2     # bad input, bad usage, or the bench is not built
+EXIT_SIGNAL_BASE = 128 # stopped by signal N (SIGINT, SIGTERM, SIGHUP): exit 128 + N
 
 
 class OdosilError(Exception):
@@ -45,6 +46,18 @@ class InputErrors(OdosilError):
             raise ValueError("InputErrors needs at least one problem")
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM or SIGHUP (what ``timeout``, systemd and CI runners send, or a closed
+    terminal) while a command runs: raised in the main thread like SIGINT's
+    KeyboardInterrupt, so that every ``except BaseException`` / ``finally`` that cleans
+    up after Ctrl-C (child processes killed and reaped, staging folders removed) does the
+    same for these. ``signum``: the signal."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+        super().__init__(f"signal {signum}")
 
 
 class NotBuiltError(OdosilError):
