@@ -79,11 +79,32 @@ def survivors(before: dict[int, tuple], sessions: set[int]) -> list[str]:
     return left
 
 
+_STARTED: list[subprocess.Popen] = []
+
+
+@pytest.fixture(autouse=True)
+def reap_started():
+    """After each test: SIGKILL the session of every command it started that still runs
+    (a failed test must not leave a long run behind)."""
+    yield
+    while _STARTED:
+        proc = _STARTED.pop()
+        if proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            proc.communicate()
+
+
 def odosil(*args: str, **kw) -> subprocess.Popen:
-    """``python -m odosil.cli ARGS`` of this tree, in a session of its own."""
-    return subprocess.Popen([sys.executable, "-m", "odosil.cli", *args],
+    """``python -m odosil.cli ARGS`` (of the odosil on PYTHONPATH), in a session of its
+    own."""
+    proc = subprocess.Popen([sys.executable, "-m", "odosil.cli", *args],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True, **kw)
+    _STARTED.append(proc)
+    return proc
 
 
 def wait_for(what: str, condition, proc: subprocess.Popen, deadline_s: float = WAIT_S):

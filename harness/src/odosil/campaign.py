@@ -59,6 +59,7 @@ from .scenario import load_scenario, read_yaml
 from .schema import ABSENT, Field
 from .progress import Progress
 from .store import CampaignStore, canonical_json
+from .lock import FolderLock
 
 ID_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.=+-]*")
 SEED_BITS = 52
@@ -338,6 +339,17 @@ def run_campaign(camp: Campaign, out: Path, workers: int | None = None,
     out = Path(out).absolute()
     check_replaceable(out, "campaign.json")
     engine = None if runner is not None else engines.make_engine(workers, scheduler)
+    out.mkdir(parents=True, exist_ok=True)
+    with FolderLock(out, "odosil campaign"):  # one campaign per folder (lock.py)
+        return _run_campaign(camp, out, engine, progress, timeout_s, runner, resume,
+                             retry_errors, keep_streams, run_report, timings)
+
+
+def _run_campaign(camp: Campaign, out: Path, engine: Any, progress: TextIO | None,
+                  timeout_s: float | None, runner: Callable[..., dict] | None,
+                  resume: bool, retry_errors: bool, keep_streams: str, run_report: str,
+                  timings: dict | None) -> dict:
+    """run_campaign once ``out`` is locked."""
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     ids = {r.id for r in camp.runs}

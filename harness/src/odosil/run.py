@@ -48,7 +48,9 @@ def check_replaceable(out: Path, marker: str) -> None:
     if out.exists() and not out.is_dir():
         raise InputErrors([InputError(out, "", "a folder (or nothing) for the outputs",
                                       "an existing file")])
-    if out.is_dir() and any(out.iterdir()) and not (out / marker).is_file():
+    from .lock import LOCK_NAME  # a campaign's or search's lock alone: nothing else yet
+    if out.is_dir() and any(p.name != LOCK_NAME for p in out.iterdir()) \
+            and not (out / marker).is_file():
         raise InputErrors([InputError(
             out, "", f"an empty folder or a previous odosil output (with {marker})",
             "a folder with other content: refusing to replace it")])

@@ -60,8 +60,6 @@ def falsify(space_file: str | Path, out: str | Path, budget: int, workers: int |
             progress: TextIO | None = sys.stderr, shrink_budget: int | None = None,
             max_counterexamples: int | None = None, runner=None) -> dict:
     """Search, shrink, write the outputs; returns summary.json's content."""
-    from . import shrink as shrinking
-    from .report import write_report
     space = load_space(space_file)
     if not isinstance(budget, int) or budget < 1:
         raise InputErrors([InputError("odosil falsify", "--budget", "an integer >= 1",
@@ -70,6 +68,17 @@ def falsify(space_file: str | Path, out: str | Path, budget: int, workers: int |
     kwargs = {} if timeout_s is None else {"timeout_s": timeout_s}
     search = Search(space, Path(out), seed, workers=workers, scheduler=scheduler,
                     resume=resume, progress=progress, runner=runner, **kwargs)
+    try:
+        return _falsify(space, search, seed, budget, shrink_budget, max_counterexamples)
+    finally:
+        search.unlock()
+
+
+def _falsify(space: Space, search: "Search", seed: int, budget: int,
+             shrink_budget: int | None, max_counterexamples: int | None) -> dict:
+    """falsify() once its folder is locked."""
+    from . import shrink as shrinking
+    from .report import write_report
     out = search.out
     keys = _properties(search.algorithms)
     cxs = []

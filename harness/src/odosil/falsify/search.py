@@ -37,6 +37,7 @@ from ..run import check_replaceable, jsonable, write_json
 from .robustness import objective, run_robustness
 from .space import Space, build_scenario, scenario_yaml
 from .store import FalsifyStore
+from ..lock import FolderLock
 
 MARKER = "falsify.json"
 ID_WIDTH = 6
@@ -96,6 +97,20 @@ class Search:
         if resume and not (self.out / MARKER).is_file():
             resume = False  # nothing to resume: a fresh search
         self.out.mkdir(parents=True, exist_ok=True)
+        # one search per folder (lock.py), held until unlock(): after the outputs
+        self.lock = FolderLock(self.out, "odosil falsify").acquire()
+        try:
+            self._open(resume)
+        except BaseException:
+            self.unlock()
+            raise
+
+    def unlock(self) -> None:
+        """Release the folder's lock (falsify() does, once its outputs are written)."""
+        self.lock.release()
+
+    def _open(self, resume: bool) -> None:
+        space = self.space
         if not resume:
             import shutil
             for sub in ("runs", "points", "counterexamples"):
