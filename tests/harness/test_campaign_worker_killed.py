@@ -1,0 +1,53 @@
+"""A warm worker SIGKILLed (the OOM killer, an operator) in the middle of a run (issue
+#20, item 8): the run is recorded as an error, its process group (run child, plant,
+runner) is ended and its staging folder runs/.ID.partial-PID removed then, not left
+until the next campaign starts; the campaign goes on with the other runs."""
+
+from __future__ import annotations
+
+import os
+import signal
+from pathlib import Path
+
+import pytest
+import yaml
+
+from test_stop_signals import _scenario, _stat, _stored, descendants, odosil, \
+    reap_started, running, survivors, wait_for  # noqa: F401 - reap_started: the fixture
+
+
+@pytest.mark.e2e
+@pytest.mark.slow
+def test_a_run_whose_worker_is_killed_is_an_error_and_leaves_no_staging_folder(
+        built, tmp_path):
+    long = _scenario(tmp_path, "long-hold", 5000)
+    short = _scenario(tmp_path, "short-hold", 5)
+    camp = tmp_path / "camp.yaml"
+    camp.write_text(yaml.safe_dump({"name": "killed-worker", "seed": 1, "runs": [
+        {"id": "a-long", "scenario": long.name},
+        {"id": "b-short", "scenario": short.name}]}, sort_keys=False))
+    out = tmp_path / "out"
+    proc = odosil("campaign", str(camp), "--out", str(out), "--workers", "1")
+
+    def staging() -> list[Path]:
+        runs = out / "runs"
+        return [p for p in runs.iterdir() if p.name.startswith(".a-long.partial-")] \
+            if runs.is_dir() else []
+    wait_for("the long run's plant and runner",
+             lambda: staging() and running(proc, "odosil-plant", "odosil-fw-runne",
+                                           every=True)(), proc)
+    (folder,) = staging()
+    child = int(folder.name.rsplit("-", 1)[1])
+    worker = _stat(child)[0]
+    run_group = {pid: st for pid, st in descendants(proc.pid).items()
+                 if pid == child or st[0] == child}
+    assert len(run_group) == 3, run_group      # the run's child, its plant and runner
+    os.kill(worker, signal.SIGKILL)
+
+    stdout, err = proc.communicate(timeout=120)
+    assert proc.returncode == 1, err.decode()[-2000:]
+    assert _stored(out) == {"a-long": "error", "b-short": "passed"}
+    assert "a-long: error: the warm worker running it died" in stdout.decode()
+    left = [p.name for p in (out / "runs").iterdir() if p.name.startswith(".")]
+    assert left == [], f"left behind by the killed worker's run: {left}"
+    assert survivors(run_group, {child}) == []
