@@ -25,7 +25,8 @@ def _second(*args: str) -> subprocess.CompletedProcess:
 
 
 def _names_holder(stderr: str, holder: subprocess.Popen, folder: Path, command: str) -> None:
-    assert str(folder / ".odosil.lock") in stderr, stderr
+    assert f"{folder}: expected a folder that no other odosil command is using" in stderr, \
+        stderr
     assert f"pid {holder.pid} on host {socket.gethostname()}" in stderr, stderr
     assert f"-m odosil.cli {command}" in stderr, stderr
 

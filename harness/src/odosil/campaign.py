@@ -363,6 +363,8 @@ def _run_campaign(camp: Campaign, out: Path, engine: Any, progress: TextIO | Non
     with CampaignStore(out, fresh=not resume) as store:
         stored = store.done()
         store.forget([rid for rid in stored if rid not in ids])
+        if resume:
+            stored.update(recover_runs(camp, out, store, stored))
         kept = store.records()
         todo = [r for r in camp.runs if stored.get(r.id) != r.spec_sha256()
                 or (retry_errors and kept.get(r.id, {}).get("status") == "error")]
@@ -400,6 +402,54 @@ def _run_campaign(camp: Campaign, out: Path, engine: Any, progress: TextIO | Non
     if timings is not None:
         timings["outputs_s"] = time.monotonic() - started
     return summary
+
+
+def record_from_folder(pr: PlannedRun, folder: Path) -> dict | None:
+    """The summary record that execute_run gave the run ``pr`` that completed into
+    ``folder`` (result.json, kept.json), or None if the folder does not hold a complete
+    run of this definition (its seed and resolved scenario)."""
+    try:
+        result = json.loads((folder / "result.json").read_text(encoding="utf-8"))
+        kept = json.loads((folder / "kept.json").read_text(encoding="utf-8"))
+        meta = result["meta"]
+        seed = pr.overrides.get("seed", pr.seed)
+        if meta["seed"] != seed or meta["resolved_scenario_sha256"] != pr.resolved_sha256:
+            return None
+        record = {"id": pr.id, "scenario": result["scenario"],
+                  "status": "passed" if result["pass"] else "failed",
+                  "dir": f"runs/{pr.id}", "results": result["results"],
+                  "versions": {"plant": meta["plant_version"],
+                               "fw_runner": meta["fw_runner_version"]},
+                  "error": None, "kept": kept}
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return jsonable(record)
+
+
+def recover_runs(camp: Campaign, out: Path, store: CampaignStore,
+                 stored: dict[str, str]) -> dict[str, str]:
+    """Runs that completed into ``out/runs/<id>`` (the folder is committed before the
+    store is: a campaign killed in between, a store whose write-ahead log was damaged,
+    or one moved aside) but that the store lacks: stored again from their folders and
+    named on stderr, so that ``--resume`` never runs a completed run again in silence.
+    Returns ``{id: spec_sha256}`` of those."""
+    found: dict[str, str] = {}
+    for pr in camp.runs:
+        if stored.get(pr.id) == pr.spec_sha256():
+            continue
+        record = record_from_folder(pr, out / "runs" / pr.id)
+        if record is None:
+            continue
+        store.commit_run(pr.id, pr.spec_sha256(), pr.seed, record,
+                         "(recorded from its run folder)", None, None)
+        found[pr.id] = pr.spec_sha256()
+    if found:
+        ids = sorted(found)
+        print(f"odosil campaign: {store.path}: lacked {len(ids)} completed run(s) whose "
+              f"folders are in {out / 'runs'}: recorded from their folders, not run again: "
+              + ", ".join(ids[:10]) + (f" and {len(ids) - 10} more" if len(ids) > 10
+                                       else ""), file=sys.stderr)
+    return found
 
 
 def summarise(camp: Campaign, ordered: list[dict]) -> dict:

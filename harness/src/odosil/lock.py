@@ -1,16 +1,19 @@
-"""One command per output folder: an OS file lock on ``DIR/.odosil.lock``.
+"""One command per output folder: an OS file lock (``flock``) on the folder ``DIR``.
 
 ``odosil campaign`` and ``odosil falsify`` write a store (``campaign.sqlite``) and run
 folders that a second command on the same folder would delete (a fresh start) or run
-again (``--resume``). Each takes an exclusive ``flock`` on ``DIR/.odosil.lock`` before it
-changes anything in DIR and holds it until it has written its last output; a second one
-is refused (exit 2) with a message naming the holder (pid, host, command, since when),
-which the holder writes into the file once it has the lock.
+again (``--resume``). Each takes an exclusive ``flock`` on the folder itself (an open
+descriptor of the directory) before it changes anything in DIR and holds it until it has
+written its last output; a second one is refused (exit 2) with a message naming the
+holder (pid, host, command, since when), which the holder writes into
+``DIR/.odosil.lock`` once it has the lock and removes when it lets it go. A refused
+command writes nothing.
 
-The lock belongs to the open file, not to a pid: it goes away with the process that
-holds it however that process ends (even SIGKILL), so a stale lock file never blocks
-anything. Processes forked by the holder (warm workers, their runs) share it: a folder
-is free again only once they are gone too.
+The lock belongs to the open descriptor, not to a pid: it goes away with the process
+that holds it however that process ends (even SIGKILL; the holder's file is then left,
+stale, and replaced by the next holder), so nothing stale ever blocks a folder.
+Processes forked by the holder (warm workers, their runs) share it: a folder is free
+again only once they are gone too.
 """
 
 from __future__ import annotations
@@ -42,40 +45,47 @@ class FolderLock:
     holder is named, e.g. ``odosil campaign``)."""
 
     def __init__(self, folder: Path, command: str):
-        self.path = Path(folder) / LOCK_NAME
+        self.folder = Path(folder)
+        self.path = self.folder / LOCK_NAME   # the holder's details
         self.command = command
         self.fd: int | None = None
 
     def acquire(self) -> "FolderLock":
-        fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        fd = os.open(self.folder, os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC)
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            holder = _read_holder(fd)
             os.close(fd)
             raise InputErrors([InputError(
-                self.path, "", f"a folder that no other odosil command is using ({self.command} "
-                "takes an exclusive lock on it)",
-                f"one in use by {holder}: wait for it to end or stop it, or use another --out")])
+                self.folder, "", f"a folder that no other odosil command is using "
+                f"({self.command} takes an exclusive lock on it)",
+                f"one in use by {_read_holder(self.path)}: wait for it to end or stop it, "
+                "or use another --out")])
         except BaseException:
             os.close(fd)
             raise
-        info = {"pid": os.getpid(), "host": socket.gethostname(), "command": _command_line(),
-                "started": datetime.datetime.now(datetime.timezone.utc)
-                .isoformat(timespec="seconds")}
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, (json.dumps(info) + "\n").encode(), 0)
         self.fd = fd
+        try:
+            info = {"pid": os.getpid(), "host": socket.gethostname(),
+                    "command": _command_line(),
+                    "started": datetime.datetime.now(datetime.timezone.utc)
+                    .isoformat(timespec="seconds")}
+            tmp = self.folder / f"{LOCK_NAME}.{os.getpid()}"
+            tmp.write_text(json.dumps(info) + "\n", encoding="utf-8")
+            os.replace(tmp, self.path)
+        except BaseException:
+            self.release()
+            raise
         return self
 
     def release(self) -> None:
         if self.fd is None:
             return
         try:
-            os.ftruncate(self.fd, 0)  # the holder's details are true only while it holds it
+            self.path.unlink()  # the details are true only while the lock is held
         except OSError:
             pass
-        os.close(self.fd)  # closing the file releases the lock
+        os.close(self.fd)  # closing the descriptor releases the lock
         self.fd = None
 
     def __enter__(self) -> "FolderLock":
@@ -85,12 +95,12 @@ class FolderLock:
         self.release()
 
 
-def _read_holder(fd: int) -> str:
+def _read_holder(path: Path) -> str:
     try:
-        info = json.loads(os.pread(fd, 65536, 0).decode("utf-8", "replace") or "{}")
+        info = json.loads(path.read_text(encoding="utf-8", errors="replace") or "{}")
     except (OSError, ValueError):
         info = {}
     if not isinstance(info, dict) or "pid" not in info:
-        return "another process (it has not written its details yet)"
+        return f"another process (it has not written {path.name} yet)"
     return (f"pid {info.get('pid')} on host {info.get('host')} since {info.get('started')} "
-            f"({info.get('command')})")
+            f"({info.get('command')}; {path})")

@@ -116,6 +116,14 @@ class Search:
             for sub in ("runs", "points", "counterexamples"):
                 shutil.rmtree(self.out / sub, ignore_errors=True)
         self.store = FalsifyStore(self.out, fresh=not resume)
+        if resume:  # never in silence: runs the store lacks run again (same points)
+            from ..store import completed_run_folders
+            records = self.store.records()
+            lost = [rid for rid in completed_run_folders(self.out) if rid not in records]
+            if lost:
+                print(f"odosil falsify: {self.store.path}: lacks {len(lost)} run(s) whose "
+                      f"folders are in {self.out / 'runs'} ({', '.join(lost[:10])}"
+                      f"{' ...' if len(lost) > 10 else ''}): they run again", file=sys.stderr)
         sha = file_sha256(space.file)
         if resume:
             for key, want in (("falsify_space_sha256", sha), ("falsify_seed", str(self.seed))):

@@ -44,6 +44,11 @@ CREATE TABLE IF NOT EXISTS points (
 
 
 class FalsifyStore(CampaignStore):
+    RECOVERY = ("a search cannot be rebuilt from them (the store also holds every point "
+                "asked): keep the folder for its runs and start the search afresh in "
+                "another --out (or here without --resume); the run folders are reproduced "
+                "bit for bit by the same space and seed")
+
     def __init__(self, folder: Path, fresh: bool = False):
         super().__init__(folder, fresh=fresh)
         self.conn.executescript(_POINTS)
