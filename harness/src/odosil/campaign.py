@@ -62,6 +62,7 @@ from .store import CampaignStore, canonical_json
 from .lock import FolderLock
 
 ID_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.=+-]*")
+MAX_RUNS = 100000   # runs of one campaign, matrix and repeats expanded
 SEED_BITS = 52
 
 # The scenarios validated by the last load_campaign of this process, by the runs'
@@ -179,6 +180,13 @@ def load_campaign(path: str | Path) -> Campaign:
                 bad(f"matrix.{key}", "a non-empty list of values", describe(values))
             else:
                 axes.append((key, values))
+    total = len(runs) * repeat
+    for _, values in axes:
+        total *= len(values)
+    if total > MAX_RUNS:  # before expanding (and validating) any of them
+        raise InputErrors(problems + [InputError(
+            f, "runs", f"a campaign of at most {MAX_RUNS} runs (runs x matrix combinations "
+            "x repeat)", f"{total} runs")])
     lasts = [k.rsplit(".", 1)[-1] for k, _ in axes]
     labels = [last if lasts.count(last) == 1 else k for (k, _), last in zip(axes, lasts)]
 

@@ -25,7 +25,8 @@ CAN_FAULT = Field("map", "one CAN bus fault", fields={
     "probability": Field("float", "chance per frame in the window (not babble; default 1)",
                          ABSENT, minimum=0, maximum=1),
     "ids": Field("list", "frame identifiers affected (not babble; default: all)", ABSENT,
-                 item=Field("int", "CAN identifier", minimum=0, maximum=0x1FFFFFFF)),
+                 item=Field("int", "CAN identifier", minimum=0, maximum=0x1FFFFFFF),
+                 max_items=64),
     "max_jitter_ms": Field("float", "jitter: largest extra delay, uniform in [0, max]",
                            ABSENT, minimum=0, maximum=1000),
     "babble_id": Field("int", "babble: identifier of the babbling node's frames "
@@ -35,7 +36,7 @@ CAN_FAULT = Field("map", "one CAN bus fault", fields={
 })
 
 FAULTS = Field("list", "injected bus faults, in order (see docs/interfaces.md, "
-               "\"CAN bus faults\")", [], item=CAN_FAULT)
+               "\"CAN bus faults\")", [], item=CAN_FAULT, max_items=64)
 
 
 def check_faults(v: Validator, faults: list[dict | None], path: str, max_s: float) -> None:

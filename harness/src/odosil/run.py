@@ -78,6 +78,37 @@ def commit_dir(tmp: Path, out: Path) -> None:
         shutil.rmtree(old, ignore_errors=True)
 
 
+# What a run needs free on the filesystem of its output folder beyond its streams'
+# estimate (trace.npz, reports, the rest of the folder: about a fifth of the streams),
+# and the least it leaves free while it runs (below this, it is stopped).
+FREE_SPACE_FACTOR = 1.25
+MIN_FREE_BYTES = 64 * 1024 ** 2
+
+
+def free_bytes(folder: Path) -> tuple[Path, int]:
+    """(the nearest existing folder at or above ``folder``, bytes free to an unprivileged
+    user on its filesystem)."""
+    here = Path(folder)
+    while not here.exists() and here != here.parent:
+        here = here.parent
+    st = os.statvfs(here)
+    return here, st.f_bavail * st.f_frsize
+
+
+def check_free_space(out: Path, sc: Scenario) -> None:
+    """Bad input (exit 2, before anything is written) if the filesystem of ``out`` has
+    less free space than the run's estimate needs."""
+    from .scenario import _bytes_text
+    need = sc.estimated_stream_bytes * FREE_SPACE_FACTOR + MIN_FREE_BYTES
+    where, free = free_bytes(out.parent)
+    if free < need:
+        raise InputErrors([InputError(
+            out, "", f"room for the run of {sc.file}: {_bytes_text(need)} free on the "
+            f"filesystem of {where} (its streams are estimated at "
+            f"{_bytes_text(sc.estimated_stream_bytes)} for max_duration_s "
+            f"{sc.data['max_duration_s']:g} s)", f"{_bytes_text(free)} free")])
+
+
 def write_json(path: Path, data: Any) -> None:
     path.write_text(json.dumps(jsonable(data), indent=2, sort_keys=False) + "\n",
                     encoding="utf-8")
@@ -239,9 +270,42 @@ def check_exits(procs: tuple[tuple[str, subprocess.Popen, Path], ...], where: st
         raise err
 
 
+class _OutputGuard:
+    """Checks, while plant | runner run, that the streams stay within ``max_bytes`` and
+    that the filesystem keeps MIN_FREE_BYTES free; the reason to stop them, or None."""
+
+    def __init__(self, folder: Path, max_bytes: float | None):
+        self.folder, self.max_bytes = folder, max_bytes
+
+    def problem(self) -> str | None:
+        from .scenario import _bytes_text
+        if self.max_bytes is None:
+            return None
+        size = 0
+        for name in STREAMS:
+            try:
+                size += (self.folder / name).stat().st_size
+            except OSError:
+                pass
+        if size > self.max_bytes:
+            return (f"its streams reached {_bytes_text(size)}, beyond the limit of "
+                    f"{_bytes_text(self.max_bytes)} (ODOSIL_MAX_STREAM_BYTES)")
+        where, free = free_bytes(self.folder)
+        if free < MIN_FREE_BYTES:
+            return (f"the filesystem of {where} has {_bytes_text(free)} left (it keeps "
+                    f"{_bytes_text(MIN_FREE_BYTES)} free)")
+        return None
+
+
+GUARD_POLL_S = 0.5
+
+
 def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
-                 max_s: float = 0.0, timeout_s: float | None = None) -> None:
-    """plant | runner in ``folder`` (which holds plant_input.json and firmware.params)."""
+                 max_s: float = 0.0, timeout_s: float | None = None,
+                 max_stream_bytes: float | None = None) -> None:
+    """plant | runner in ``folder`` (which holds plant_input.json and firmware.params).
+    With ``max_stream_bytes``, the run is stopped (RunError) once its streams grow
+    beyond it or the filesystem has less than MIN_FREE_BYTES left."""
     plant, runner = paths.binary(paths.PLANT), paths.binary(paths.FW_RUNNER)
     logs = folder / "logs"
     logs.mkdir(exist_ok=True)
@@ -259,9 +323,23 @@ def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
             if watcher:
                 watcher.__enter__()
             deadline = None if timeout_s is None else time.monotonic() + timeout_s
+            guard = _OutputGuard(folder, max_stream_bytes)
             for proc in (r, p):
-                left = None if deadline is None else max(0.0, deadline - time.monotonic())
-                proc.wait(timeout=left)
+                while True:
+                    left = None if deadline is None else max(0.0, deadline - time.monotonic())
+                    try:
+                        proc.wait(timeout=GUARD_POLL_S if left is None
+                                  else min(GUARD_POLL_S, left))
+                        break
+                    except subprocess.TimeoutExpired:
+                        if left is not None and left <= GUARD_POLL_S:
+                            raise
+                    why = guard.problem()
+                    if why:
+                        for q in (p, r):
+                            q.kill()
+                            q.wait()
+                        raise RunError(f"the run was stopped: {why}")
         except subprocess.TimeoutExpired:
             for proc in (p, r):
                 proc.kill()
@@ -310,6 +388,8 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
     paths.binary(paths.PLANT)
     paths.binary(paths.FW_RUNNER)
     paths.lcmtypes_python_dir()
+    check_free_space(out, sc)
+    from .scenario import max_stream_bytes
     clock = _PhaseClock(timings)
     tmp = staging_dir(out)
     try:
@@ -324,7 +404,8 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
             run_udpm_pipeline(tmp, timeout_s=timeout_s)
         else:
             run_pipeline(tmp, progress=progress, label=label or sc.name,
-                         max_s=sc.data["max_duration_s"], timeout_s=timeout_s)
+                         max_s=sc.data["max_duration_s"], timeout_s=timeout_s,
+                         max_stream_bytes=max_stream_bytes())
         clock.lap("pipeline_s")
         spill = tmp / ".columns"
         trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", sc.algorithms,

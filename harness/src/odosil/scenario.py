@@ -28,7 +28,7 @@ from .can_faults import FAULTS as CAN_FAULTS, check_faults, plant_faults
 from . import sensor_faults as sf
 from . import track3d
 from .errors import InputError, InputErrors, describe
-from .schema import ABSENT, REQUIRED, Field, Validator, fpath, walk, type_text, \
+from .schema import ABSENT, MAX_LIST_ITEMS, REQUIRED, Field, Validator, fpath, walk, type_text, \
     constraint_text, default_text
 
 ALGORITHMS = ("scmt", "ins_git")
@@ -132,7 +132,8 @@ VEHICLE = Field("map", "a vehicle preset", REQUIRED, fields={
                            minimum=0, exclusive_minimum=True),
     "min_curve_radius_m": track3d.MIN_CURVE_RADIUS,
     "full3d": track3d.FULL3D,
-    "wheelsets": Field("list", "wheelsets, leading first", REQUIRED, item=WHEELSET, min_items=1),
+    "wheelsets": Field("list", "wheelsets, leading first", REQUIRED, item=WHEELSET, min_items=1,
+                       max_items=64),
     "davis": Field("map", "running resistance of the vehicle", REQUIRED, fields=DAVIS),
     "traction": Field("map", "traction drives (one per powered axle) and anti-slip", REQUIRED,
                       fields=TRACTION),
@@ -266,7 +267,7 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
     }, default=REQUIRED),
     "sensors": _map("the sensors on the vehicle", {
         "tachometers": Field("list", "tachometers (GIT), quadrature", REQUIRED,
-                             item=TACHO, min_items=1),
+                             item=TACHO, min_items=1, max_items=16),
         # Defaults: an automotive-grade MEMS IMU of the class of the ST ASM330LHH recorded on
         # a train in ../shared/field (noise densities measured from that recording: see
         # docs/imu-calibration.md and tests/harness/test_imu_calibration.py); the in-run
@@ -363,10 +364,21 @@ _Loader.add_implicit_resolver(
     list("-+0123456789"))
 
 
+# The largest YAML file read (scenario, include, campaign, vehicle, space, mapping): 30
+# times the largest in the repository; parsing takes about 12 s a MiB.
+MAX_YAML_BYTES = 1024 * 1024
+
+
 def read_yaml(path: Path, what: str) -> Any:
-    """Parse a YAML file; a missing or unreadable file is an InputError."""
+    """Parse a YAML file; a missing or unreadable file is an InputError, and so is one
+    larger than MAX_YAML_BYTES (read no further: /dev/zero is refused too)."""
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_YAML_BYTES + 1)
+        if len(data) > MAX_YAML_BYTES:
+            raise InputErrors([InputError(path, "", f"a {what} of at most {MAX_YAML_BYTES} "
+                                          "bytes (1 MiB)", "a larger file")])
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise InputErrors([InputError(path, "", f"an existing {what}", "no such file")])
     except (OSError, UnicodeDecodeError) as exc:
@@ -544,6 +556,11 @@ class Scenario:
         return list(self.data["firmware"]["algorithms"])
 
     @property
+    def estimated_stream_bytes(self) -> float:
+        """Upper estimate of its inputs.lcmlog + reports.lcmlog (estimate_stream_bytes)."""
+        return estimate_stream_bytes(self.data, self.vehicle)
+
+    @property
     def cycle_ns(self) -> int:
         return int(round(self.data["firmware"]["cycle_ms"] * 1_000_000))
 
@@ -590,6 +607,8 @@ def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None,
     if not v.problems:
         _check_semantics(v, data, vehicle)
         track3d.check(v, data, vehicle, path.parent)
+    if not v.problems:
+        _check_output_size(v, data, vehicle)
     if v.problems:
         _blame_includes(v.problems, origin)
         raise InputErrors(v.problems)
@@ -685,6 +704,87 @@ def _check_zone_map(v: Validator, zones: list[dict], path: str, length_m: float)
         elif start >= length_m:
             v.problem(p, f"a position < track.length_m = {length_m:g}", describe(start))
         prev = start
+
+
+# ---- what a run writes (issue #20) ----------------------------------------------------
+# Bytes in inputs.lcmlog + reports.lcmlog, measured on hs-bobo runs (2026-12-24): per
+# firmware cycle a tick, the truth, both algorithms' reports and the 8 CAN frames the
+# runner sends (1 450 B), a GIT message per tachometer (55 B), 70 B per CAN frame the
+# sensors send (the IMU 2 per sample, the radar 1 per frame, GNSS 2 per fix, at most
+# what the bus carries: 130 bits a frame), 9 B per tachometer edge (4 per pulse).
+STREAM_BYTES_PER_CYCLE = 1450
+STREAM_BYTES_PER_TACHO_CYCLE = 55
+STREAM_BYTES_PER_CAN_FRAME = 70
+STREAM_BYTES_PER_EDGE = 9
+EDGE_MARGIN = 1.5          # slip, slides and roll-backs turn the wheels beyond the track
+V_WHEEL_MAX_MPS = 125.0    # ODO_CFG_V_MAX_MPS: no wheel is read faster
+# The most a run's two streams may be estimated to hold: 16 GiB (the 3-hour long-service
+# run: about 3 GiB); ODOSIL_MAX_STREAM_BYTES sets another limit.
+MAX_STREAM_BYTES = 16 * 1024 ** 3
+
+
+def max_stream_bytes() -> int:
+    import os
+    text = os.environ.get("ODOSIL_MAX_STREAM_BYTES")
+    if text:
+        try:
+            value = int(float(text))
+        except ValueError:
+            raise InputErrors([InputError("environment", "ODOSIL_MAX_STREAM_BYTES",
+                                          "a number of bytes", repr(text))])
+        if value > 0:
+            return value
+    return MAX_STREAM_BYTES
+
+
+def estimate_stream_bytes(d: dict, vehicle: dict) -> float:
+    """Upper estimate of the bytes of a run's inputs.lcmlog and reports.lcmlog, from its
+    validated scenario ``d``: every cycle up to ``max_duration_s``, and the tachometer
+    edges of the whole track (times EDGE_MARGIN, at most V_WHEEL_MAX_MPS for the whole
+    run) plus noise bursts. docs/scenario-reference.md, "Limits"."""
+    import math
+    duration = float(d["max_duration_s"])
+    cycle_s = float(d["firmware"]["cycle_ms"]) / 1000.0
+    sensors = d["sensors"]
+    tachos = sensors["tachometers"]
+    per_cycle = STREAM_BYTES_PER_CYCLE + STREAM_BYTES_PER_TACHO_CYCLE * len(tachos)
+    frames = 2.0 * float(sensors["imu"]["rate_hz"])
+    if sensors.get("radar"):
+        frames += float(sensors["radar"]["rate_hz"])
+    if sensors.get("gnss"):
+        frames += 2.0 * float(sensors["gnss"]["rate_hz"])
+    frames = min(frames, float(sensors["can"]["bitrate_bps"]) / 130.0)
+    wheelsets = vehicle.get("wheelsets") or []
+    edges = 0.0
+    for t in tachos:
+        ws = wheelsets[t["wheelset"]] if t["wheelset"] < len(wheelsets) else {}
+        circumference = math.pi * float(ws.get("wheel_diameter_m", 0.92))
+        metres = min(EDGE_MARGIN * float(d["track"]["length_m"]), V_WHEEL_MAX_MPS * duration)
+        edges += 4.0 * float(t["pulses_per_rev"]) * metres / circumference
+    for f in sensors.get("faults") or []:
+        if f.get("kind") == "noise_burst":
+            start = float(f.get("from_s", 0.0))
+            end = min(float(f.get("until_s", duration)), duration)
+            edges += 4.0 * float(f.get("rate_hz", 0.0)) * max(0.0, end - start)
+    return (duration / cycle_s * per_cycle + duration * frames * STREAM_BYTES_PER_CAN_FRAME
+            + edges * STREAM_BYTES_PER_EDGE)
+
+
+def _check_output_size(v: Validator, d: dict, vehicle: dict) -> None:
+    limit = max_stream_bytes()
+    estimate = estimate_stream_bytes(d, vehicle)
+    if estimate > limit:
+        v.problem("max_duration_s", f"a run whose streams fit in {_bytes_text(limit)} "
+                  f"(ODOSIL_MAX_STREAM_BYTES; docs/scenario-reference.md, \"Limits\")",
+                  f"{d['max_duration_s']:g} s, for which they are estimated at "
+                  f"{_bytes_text(estimate)}")
+
+
+def _bytes_text(n: float) -> str:
+    for unit, size in (("GiB", 1024 ** 3), ("MiB", 1024 ** 2), ("kiB", 1024)):
+        if n >= size:
+            return f"{n / size:.1f} {unit}"
+    return f"{n:.0f} B"
 
 
 def _check_semantics(v: Validator, d: dict, vehicle: dict) -> None:
@@ -922,6 +1022,9 @@ def _table(root: Field, prefix: str) -> list[str]:
     return rows
 
 
+FREE_SPACE_TEXT = "1.25 x the estimate + 64 MiB free"
+
+
 def reference_markdown() -> str:
     """docs/scenario-reference.md, generated from the schema."""
     lines = [
@@ -967,6 +1070,41 @@ def reference_markdown() -> str:
         "  `bogie_wheelbase_m`, `bogie_distance_m` and 4 wheelsets.",
         "- `firmware.cycle_ms`: a whole number of microseconds.",
         "- `firmware.wheel_diameter_m`: one number, or one per tachometer.",
+        "",
+        "## Limits",
+        "",
+        "What a scenario may ask for is bounded before anything runs (issue #20):",
+        "",
+        f"- a YAML file (scenario, include, vehicle, campaign, space) is at most "
+        f"{MAX_YAML_BYTES // 1024 ** 2} MiB",
+        "  (parsing takes about 12 s a MiB); a larger one is refused without being parsed.",
+        f"- every list is bounded (the column \"constraints\" below): {MAX_LIST_ITEMS} entries "
+        "unless the",
+        "  key says less (wheelsets 64, tachometers 16, sensor faults 256, CAN faults and",
+        "  their identifiers 64, inline irregularity samples 100 000; a pattern file at most",
+        f"  {track3d.MAX_PATTERN_SAMPLES} samples and {track3d.MAX_PATTERN_FILE_BYTES // 1024 ** 2} MiB). "
+        "The plant's own bounds are higher; the harness refuses",
+        "  first, naming the key path, without looking at the entries.",
+        "- `max_duration_s` <= 1e7, and the run's streams (`inputs.lcmlog` +",
+        "  `reports.lcmlog`) are estimated before it starts: every cycle up to",
+        f"  `max_duration_s` ({STREAM_BYTES_PER_CYCLE} B a cycle, {STREAM_BYTES_PER_TACHO_CYCLE} B "
+        f"more per tachometer), {STREAM_BYTES_PER_CAN_FRAME} B",
+        "  per CAN frame of the sensors (IMU 2 per sample, radar 1 per frame, GNSS 2 per fix,",
+        f"  at most what the bus carries), {STREAM_BYTES_PER_EDGE} B per tachometer edge "
+        f"(4 per pulse, over {EDGE_MARGIN:g} x",
+        f"  `track.length_m` and at most {V_WHEEL_MAX_MPS:g} m/s, plus noise bursts). A "
+        "scenario estimated",
+        f"  above {MAX_STREAM_BYTES // 1024 ** 3} GiB (`ODOSIL_MAX_STREAM_BYTES` sets another "
+        "limit, in bytes) is refused at",
+        "  `max_duration_s`. For scale: a 30 s hold writes 5.5 MB (estimated 18.6 MB), the",
+        "  20 km reference 195 MB in 529 s (estimated 317 MB), the 3-hour long service is",
+        "  estimated at 4.9 GB; `max_duration_s: 1e7` with a hold at 1.7 TiB (it would write",
+        "  about 5 GB a minute for days).",
+        f"- `odosil run` (and each run of a campaign or a search) also needs "
+        f"{FREE_SPACE_TEXT} on",
+        "  the filesystem of its output folder, or it is refused (exit 2) before it writes",
+        "  anything; while it runs it is stopped (exit 1, nothing left) if its streams pass",
+        "  the limit or the filesystem gets down to 64 MiB free.",
         "",
         "## Includes",
         "",

@@ -30,6 +30,14 @@ REQUIRED = _Required()   # the key must be given
 ABSENT = _Absent()       # optional, and left out of the result when not given
 
 
+# Every list a file may give is bounded (issue #20): a field's own ``max_items``, else
+# this. The plant refuses more than 100 000 zones, balises or alignment elements, 10 000
+# phases, 256 sensor faults, 64 CAN faults, wheelsets or identifiers and 16 tachometers,
+# but only after the harness has spent a minute and gigabytes of memory on them: the
+# harness refuses them first, with their key path.
+MAX_LIST_ITEMS = 10000
+
+
 @dataclass(frozen=True)
 class Field:
     kind: str
@@ -42,12 +50,18 @@ class Field:
     fields: dict[str, "Field"] = field(default_factory=dict)
     item: "Field | None" = None
     min_items: int = 0
+    max_items: int | None = None   # None: MAX_LIST_ITEMS
     unique: bool = False
     partial: bool = False   # a map of overrides: no key required, no defaults
 
     @property
     def required(self) -> bool:
         return self.default is REQUIRED
+
+    @property
+    def items_limit(self) -> int:
+        """The most entries a list (or ``number_or_list``) of this field may have."""
+        return MAX_LIST_ITEMS if self.max_items is None else self.max_items
 
 
 def fpath(base: str, key: str | int) -> str:
@@ -116,6 +130,10 @@ class Validator:
                 if not v:
                     self.problem(path, "a number or a non-empty list of numbers", "an empty list")
                     return None
+                if len(v) > f.items_limit:
+                    self.problem(path, f"a number or a list of at most {f.items_limit}",
+                                 describe(v))
+                    return None
                 items = [self._number(num, x, fpath(path, i), False) for i, x in enumerate(v)]
                 return None if any(x is None for x in items) else items
             return self._number(num, v, path, False)
@@ -136,6 +154,9 @@ class Validator:
             return None
         if len(v) < f.min_items:
             self.problem(path, f"a list of at least {f.min_items}", describe(v))
+            return None
+        if len(v) > f.items_limit:  # before looking at any entry
+            self.problem(path, f"a list of at most {f.items_limit}", describe(v))
             return None
         assert f.item is not None
         out = [self.check(f.item, x, fpath(path, i), partial) for i, x in enumerate(v)]
@@ -218,6 +239,8 @@ def constraint_text(f: Field) -> str:
         parts.append("one of " + ", ".join(f"`{c}`" for c in f.choices))
     if f.min_items:
         parts.append(f"at least {f.min_items}")
+    if f.kind in ("list", "number_or_list"):
+        parts.append(f"at most {f.items_limit:,}".replace(",", " ") + " entries")
     if f.unique:
         parts.append("no repeats")
     return "; ".join(parts)

@@ -77,7 +77,7 @@ SENSOR_FAULT = Field("map", "one sensor fault, by time (from_s/until_s) or by po
 })
 
 FAULTS = Field("list", "injected sensor faults (docs/interfaces.md, \"Sensor faults\")", [],
-               item=SENSOR_FAULT)
+               item=SENSOR_FAULT, max_items=256)
 
 # Per surface: (quality 0..15, dropout probability per frame, relative bias of the reading).
 # Assumptions of the bench, not measured: ballast scatters well (full quality, no dropout,

@@ -70,7 +70,7 @@ CHANNEL = Field("map", "one irregularity channel", ABSENT, fields={
     "file": Field("str", "pattern: a text file of samples in mm, one per line, `#` comments "
                   "(relative to the scenario)", ABSENT),
     "samples_mm": Field("list", "pattern: the samples inline, in mm", ABSENT,
-                        item=_f("a sample"), min_items=2),
+                        item=_f("a sample"), min_items=2, max_items=100000),
     "spacing_m": _f("pattern: distance between samples", ABSENT, **_POS),
     "start_m": _f("pattern: position of the first sample", 0.0),
     "level": Field("str", "psd: ERRI B176 level (alignment and vertical only; gauge and cant "
@@ -138,9 +138,19 @@ MIN_CURVE_RADIUS = _f("tightest horizontal curve the vehicle can run (checks "
 
 
 # ---- checks ---------------------------------------------------------------------------
+MAX_PATTERN_SAMPLES = 1000000         # a pattern file's samples (the plant: 10 000 000)
+MAX_PATTERN_FILE_BYTES = 32 * 1024 * 1024
+
+
 def _read_pattern_file(v: Validator, path: Path, key: str) -> list[float] | None:
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_PATTERN_FILE_BYTES + 1)
+        if len(data) > MAX_PATTERN_FILE_BYTES:
+            v.problem(key, f"a pattern file of at most {MAX_PATTERN_FILE_BYTES} bytes",
+                      f"{path}: larger")
+            return None
+        text = data.decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         v.problem(key, "a readable pattern file (samples in mm, one per line)", f"{path}: {exc}")
         return None
@@ -156,6 +166,10 @@ def _read_pattern_file(v: Validator, path: Path, key: str) -> list[float] | None
             return None
         if x != x or abs(x) == float("inf"):
             v.problem(key, "finite samples", f"{path} line {n}: {line!r}")
+            return None
+        if len(out) == MAX_PATTERN_SAMPLES:
+            v.problem(key, f"a pattern file of at most {MAX_PATTERN_SAMPLES} samples",
+                      f"{path}: more (line {n})")
             return None
         out.append(x)
     return out
