@@ -47,7 +47,12 @@ def test_a_second_campaign_on_a_folder_in_use_is_refused_naming_the_holder(built
         procs = running(first, "odosil-plant", "odosil-fw-runne", every=True)()
         return procs if procs and _stored(out).get("a-short") else None
     wait_for("the first run stored and the second running", mid_run, first)
-    files = sorted(p.relative_to(out) for p in out.rglob("*"))
+
+    def listing() -> list[Path]:  # but the files of the holder's run in progress
+        return sorted(p.relative_to(out) for p in out.rglob("*")
+                      if not any(part.startswith(".b-long.partial-")
+                                 for part in p.relative_to(out).parts))
+    files = listing()
     summary = (out / "campaign.json").read_bytes()
 
     # each would delete the store (fresh) or run the runs again (resume); a bounded
@@ -61,8 +66,7 @@ def test_a_second_campaign_on_a_folder_in_use_is_refused_naming_the_holder(built
         assert _stored(out) == {"a-short": "passed"}, extra
         assert (out / "runs" / "a-short" / "result.json").is_file()
         assert (out / "campaign.json").read_bytes() == summary
-        now = sorted(p.relative_to(out) for p in out.rglob("*"))
-        assert [p for p in now if p not in files] == [], "the refused campaign wrote"
+        assert [p for p in listing() if p not in files] == [], "the refused campaign wrote"
     # the first goes on undisturbed
     assert running(first, "odosil-plant")()
     assert first.poll() is None

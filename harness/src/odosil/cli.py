@@ -17,7 +17,8 @@ import sys
 from pathlib import Path
 
 from . import __version__
-from .errors import EXIT_BAD_INPUT, EXIT_SIGNAL_BASE, InputErrors, OdosilError, Terminated
+from .errors import EXIT_BAD_INPUT, EXIT_SIGNAL_BASE, InputErrors, OdosilError, Terminated, \
+    stop_signal
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -339,12 +340,11 @@ STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
 
 
 def _on_stop_signal(signum: int, frame: object) -> None:
-    """SIGTERM, SIGHUP: raise :class:`Terminated` in the main thread, once; a second
-    stop signal (or SIGINT) while the first is being cleaned up is ignored, so that the
-    clean-up itself is not interrupted."""
-    for sig in STOP_SIGNALS + (signal.SIGINT,):
-        signal.signal(sig, signal.SIG_IGN)
-    raise Terminated(signum)
+    """SIGTERM, SIGHUP: raise :class:`Terminated` in the main thread (SIGINT:
+    KeyboardInterrupt), once; a second stop signal while the first is being cleaned up
+    is ignored, so that the clean-up itself is not interrupted. While child processes
+    are being started (errors.defer_stop_signals) it is raised once they are known."""
+    stop_signal(signum)
 
 
 def install_stop_signals() -> dict:
@@ -355,7 +355,7 @@ def install_stop_signals() -> dict:
     if threading.current_thread() is not threading.main_thread():
         return {}
     old = {sig: signal.getsignal(sig) for sig in STOP_SIGNALS + (signal.SIGINT,)}
-    for sig in STOP_SIGNALS:
+    for sig in STOP_SIGNALS + (signal.SIGINT,):
         signal.signal(sig, _on_stop_signal)
     return old
 

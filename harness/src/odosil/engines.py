@@ -154,11 +154,8 @@ def _end_orphaned_run(spec: dict, run_pid: int | None,
     that the run recorded as an error leaves nothing behind."""
     if run_pid is None:
         return
-    try:
-        if os.getpgid(run_pid) == run_pid:
-            os.killpg(run_pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
+    if _alive(run_pid):  # the orphan, reparented: not ours to reap
+        _kill_run(run_pid)
     deadline = time.monotonic() + wait_s
     while _alive(run_pid) and time.monotonic() < deadline:
         time.sleep(0.01)
@@ -398,15 +395,17 @@ atexit.register(close_workers)
 
 
 # ---- the worker and its run children ------------------------------------------------
-def _watch_parent(on_orphan) -> None:
-    """Call ``on_orphan()`` when the process that started this one goes away."""
-    parent = os.getppid()
+def _watch_parent(on_orphan, parent: int | None = None) -> None:
+    """Call ``on_orphan()`` when the process that started this one goes away; ``parent``:
+    its pid as known before the fork (so that a parent gone before the watch starts is
+    seen too)."""
+    parent = os.getppid() if parent is None else parent
 
     def loop() -> None:
         while True:
-            time.sleep(PARENT_POLL_S)
             if os.getppid() != parent:
                 on_orphan()
+            time.sleep(PARENT_POLL_S)
 
     threading.Thread(target=loop, daemon=True, name="odosil-parent-watch").start()
 
@@ -423,9 +422,9 @@ def warm_up() -> None:
         pass
 
 
-def _run_child(spec: dict, result_fd: int, log_fd: int) -> None:
-    """In the forked child: lead a new process group, run, write the answer; never
-    returns."""
+def _run_child(spec: dict, result_fd: int, log_fd: int, parent: int | None = None) -> None:
+    """In the forked child (of the worker ``parent``): lead a new process group, run,
+    write the answer; never returns."""
     code = 70
     try:
         os.setsid()
@@ -436,7 +435,7 @@ def _run_child(spec: dict, result_fd: int, log_fd: int) -> None:
         os.dup2(devnull, 0)
         os.dup2(log_fd, 1)
         os.dup2(log_fd, 2)
-        _watch_parent(lambda: os.killpg(0, signal.SIGKILL))
+        _watch_parent(lambda: os.killpg(0, signal.SIGKILL), parent)
         os.environ.update(spec.get("env") or {})
         from .campaign import PlannedRun, execute_run
         planned = PlannedRun(id=spec["id"], scenario=Path(spec["scenario"]),
@@ -477,11 +476,12 @@ def _serve_one(spec: dict, live: list[int], specs: dict[int, dict] | None = None
     # no stop signal between the fork and the run's registration: the worker's handler
     # must know every run it has to end
     signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+    worker = os.getpid()
     try:
         pid = os.fork()
         if pid == 0:
             os.close(r)
-            _run_child(spec, w, log.fileno())
+            _run_child(spec, w, log.fileno(), worker)
         os.close(w)
         specs[pid] = spec
         live.append(pid)
@@ -545,14 +545,21 @@ def _serve_one(spec: dict, live: list[int], specs: dict[int, dict] | None = None
             "pipeline_s": None}
 
 
+def _kill_run(pid: int) -> None:
+    """SIGKILL a run's child ``pid`` and its process group (which it leads once it has
+    called setsid; before that, it has started nothing)."""
+    for kill in (os.killpg, os.kill):
+        try:
+            kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
 def _end_runs(live: list[int], specs: dict[int, dict]) -> None:
     """SIGKILL the process group of each run in ``live`` (its child, plant and runner),
     wait until each child is gone, and remove its staging folder."""
     for pid in list(live):
-        try:
-            os.killpg(pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
+        _kill_run(pid)
     for pid in list(live):
         try:
             os.waitpid(pid, 0)
@@ -573,10 +580,7 @@ def _serve_loop(inp: Any, out: Any) -> int:
 
     def orphaned() -> None:
         for pid in list(live):
-            try:
-                os.killpg(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
+            _kill_run(pid)
         os._exit(1)
 
     def stopped(signum: int, frame: object) -> None:

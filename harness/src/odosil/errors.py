@@ -60,6 +60,46 @@ class Terminated(KeyboardInterrupt):
         super().__init__(f"signal {signum}")
 
 
+_DEFER = {"depth": 0, "pending": None}
+
+
+class defer_stop_signals:
+    """``with defer_stop_signals(): procs = start(...)``: a stop signal (SIGTERM, SIGHUP,
+    SIGINT: cli.main's handler) that comes while the body runs, e.g. while Popen waits for
+    its child's exec, is raised when the body ends, once ``procs`` is assigned and a
+    ``try`` around the ``with`` can end them. Main thread only (signal handlers run
+    there)."""
+
+    def __enter__(self) -> None:
+        _DEFER["depth"] += 1
+
+    def __exit__(self, *exc: object) -> None:
+        _DEFER["depth"] -= 1
+        if _DEFER["depth"] == 0 and _DEFER["pending"] is not None:
+            signum, _DEFER["pending"] = _DEFER["pending"], None
+            raise_stop(signum)
+
+
+def stop_signal(signum: int) -> None:
+    """What a stop signal's handler does: raise it now, or once the deferring body ends."""
+    if _DEFER["depth"] > 0:
+        if _DEFER["pending"] is None:
+            _DEFER["pending"] = signum
+        return
+    raise_stop(signum)
+
+
+def raise_stop(signum: int) -> None:
+    """Ignore further stop signals (the clean-up is not interrupted) and raise this one:
+    KeyboardInterrupt for SIGINT, :class:`Terminated` for the others."""
+    import signal
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_IGN)
+    if signum == signal.SIGINT:
+        raise KeyboardInterrupt
+    raise Terminated(signum)
+
+
 class NotBuiltError(OdosilError):
     """A binary or generated file of the build is missing."""
 

@@ -46,7 +46,7 @@ import numpy as np
 
 from . import __version__, lcmtypes, paths
 from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors, \
-    RunError, describe
+    RunError, defer_stop_signals, describe
 from .recordings import CAN_FORMATS, Problem, Recording, format_of, frame_table
 from .schema import ABSENT, Field, Validator
 
@@ -788,16 +788,18 @@ def run_firmware(folder: Path, timeout_s: float | None = None, chunks=None) -> N
     (logs / "commands.txt").write_text(" ".join(cmd) + "\n", encoding="utf-8")
     deadline = None if timeout_s is None else time.monotonic() + timeout_s
     with open(logs / "fw-runner.stderr.log", "wb") as err:
-        proc = subprocess.Popen(cmd, cwd=folder, stdin=subprocess.PIPE if chunks is not None
-                                else subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                                stderr=err)
-        # a runner that stops reading would block the pipe: the watchdog kills it
+        proc = None
         watchdog = None
-        if timeout_s is not None:
-            import threading
-            watchdog = threading.Timer(timeout_s, proc.kill)
-            watchdog.start()
         try:
+            with defer_stop_signals():  # a stop signal is raised once proc is known
+                proc = subprocess.Popen(cmd, cwd=folder, stdin=subprocess.PIPE
+                                        if chunks is not None else subprocess.DEVNULL,
+                                        stdout=subprocess.DEVNULL, stderr=err)
+            # a runner that stops reading would block the pipe: the watchdog kills it
+            if timeout_s is not None:
+                import threading
+                watchdog = threading.Timer(timeout_s, proc.kill)
+                watchdog.start()
             if chunks is not None:
                 with open(folder / "inputs.lcmlog", "wb") as fh:
                     pipe_open = True
@@ -819,8 +821,9 @@ def run_firmware(folder: Path, timeout_s: float | None = None, chunks=None) -> N
             if deadline is not None and time.monotonic() > deadline:
                 raise subprocess.TimeoutExpired(cmd, timeout_s)
         except BaseException:
-            proc.kill()
-            proc.wait()
+            if proc is not None:
+                proc.kill()
+                proc.wait()
             raise
         finally:
             if watchdog is not None:

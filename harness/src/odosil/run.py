@@ -34,7 +34,7 @@ import numpy as np
 
 from . import __version__, paths
 from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors, \
-    RunError
+    RunError, defer_stop_signals
 from .scenario import Scenario, firmware_params, plant_input_json
 from .plant_figures import plant_figures
 from .trace import read_trace, write_npz
@@ -316,11 +316,16 @@ def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
     (logs / "commands.txt").write_text(
         " ".join(plant_cmd) + " |\n    " + " ".join(runner_cmd) + "\n", encoding="utf-8")
     with open(plant_log, "wb") as perr, open(runner_log, "wb") as rerr:
-        p, r = start_pair(folder, (plant_cmd, perr), (runner_cmd, rerr), pipe=True)
-        watcher = _Progress(progress, label, folder / "reports.lcmlog", max_s) \
-            if progress is not None else None
+        procs: tuple = ()
+        watcher = None
         try:
-            if watcher:
+            # a stop signal while the processes start is raised once they are known here
+            # (else one started and not yet returned by Popen would be left running)
+            with defer_stop_signals():
+                procs = p, r = start_pair(folder, (plant_cmd, perr), (runner_cmd, rerr),
+                                          pipe=True)
+            if progress is not None:
+                watcher = _Progress(progress, label, folder / "reports.lcmlog", max_s)
                 watcher.__enter__()
             deadline = None if timeout_s is None else time.monotonic() + timeout_s
             guard = _OutputGuard(folder, max_stream_bytes)
@@ -341,12 +346,12 @@ def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
                             q.wait()
                         raise RunError(f"the run was stopped: {why}")
         except subprocess.TimeoutExpired:
-            for proc in (p, r):
+            for proc in procs:
                 proc.kill()
                 proc.wait()
             raise RunError(f"the run took more than {timeout_s:g} s of wall time: stopped")
         except BaseException:
-            for proc in (p, r):
+            for proc in procs:
                 proc.kill()
                 proc.wait()
             raise
