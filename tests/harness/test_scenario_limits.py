@@ -153,9 +153,11 @@ def test_a_run_whose_streams_outgrow_the_limit_is_stopped_and_leaves_nothing(
     (an estimate that is wrong, a filesystem that fills from elsewhere)."""
     from odosil import run, scenario
     from odosil.errors import RunError
-    base_scenario["max_duration_s"] = 310
-    base_scenario["driver"]["phases"] = [{"mode": "hold", "until": {"duration_s": 300}}]
-    sc = load_scenario(write_scenario(base_scenario))    # would write 55 MB of streams
+    # a hold that would write 550 MB of streams in about 10 s (its streams pass the limit
+    # within the first poll of the guard, every GUARD_POLL_S)
+    base_scenario["max_duration_s"] = 3010
+    base_scenario["driver"]["phases"] = [{"mode": "hold", "until": {"duration_s": 3000}}]
+    sc = load_scenario(write_scenario(base_scenario))
     monkeypatch.setenv("ODOSIL_MAX_STREAM_BYTES", str(2 * 1024 ** 2))
     monkeypatch.setattr(scenario, "estimate_stream_bytes", lambda d, v: 1.0)
     out = tmp_path / "out"
