@@ -14,6 +14,7 @@ from pathlib import Path
 EXIT_PASSED = 0
 EXIT_FAILED = 1        # a scored criterion failed (or the run did not finish)
 EXIT_BAD_INPUT = 2     # bad input, bad usage, or the bench is not built
+EXIT_SIGNAL_BASE = 128 # stopped by signal N (SIGINT, SIGTERM, SIGHUP): exit 128 + N
 
 
 class OdosilError(Exception):
@@ -45,6 +46,58 @@ class InputErrors(OdosilError):
             raise ValueError("InputErrors needs at least one problem")
         self.problems = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM or SIGHUP (what ``timeout``, systemd and CI runners send, or a closed
+    terminal) while a command runs: raised in the main thread like SIGINT's
+    KeyboardInterrupt, so that every ``except BaseException`` / ``finally`` that cleans
+    up after Ctrl-C (child processes killed and reaped, staging folders removed) does the
+    same for these. ``signum``: the signal."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+        super().__init__(f"signal {signum}")
+
+
+_DEFER = {"depth": 0, "pending": None}
+
+
+class defer_stop_signals:
+    """``with defer_stop_signals(): procs = start(...)``: a stop signal (SIGTERM, SIGHUP,
+    SIGINT: cli.main's handler) that comes while the body runs, e.g. while Popen waits for
+    its child's exec, is raised when the body ends, once ``procs`` is assigned and a
+    ``try`` around the ``with`` can end them. Main thread only (signal handlers run
+    there)."""
+
+    def __enter__(self) -> None:
+        _DEFER["depth"] += 1
+
+    def __exit__(self, *exc: object) -> None:
+        _DEFER["depth"] -= 1
+        if _DEFER["depth"] == 0 and _DEFER["pending"] is not None:
+            signum, _DEFER["pending"] = _DEFER["pending"], None
+            raise_stop(signum)
+
+
+def stop_signal(signum: int) -> None:
+    """What a stop signal's handler does: raise it now, or once the deferring body ends."""
+    if _DEFER["depth"] > 0:
+        if _DEFER["pending"] is None:
+            _DEFER["pending"] = signum
+        return
+    raise_stop(signum)
+
+
+def raise_stop(signum: int) -> None:
+    """Ignore further stop signals (the clean-up is not interrupted) and raise this one:
+    KeyboardInterrupt for SIGINT, :class:`Terminated` for the others."""
+    import signal
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_IGN)
+    if signum == signal.SIGINT:
+        raise KeyboardInterrupt
+    raise Terminated(signum)
 
 
 class NotBuiltError(OdosilError):

@@ -34,7 +34,7 @@ import numpy as np
 
 from . import __version__, paths
 from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors, \
-    RunError
+    RunError, defer_stop_signals
 from .scenario import Scenario, firmware_params, plant_input_json
 from .plant_figures import plant_figures
 from .trace import read_trace, write_npz
@@ -48,7 +48,9 @@ def check_replaceable(out: Path, marker: str) -> None:
     if out.exists() and not out.is_dir():
         raise InputErrors([InputError(out, "", "a folder (or nothing) for the outputs",
                                       "an existing file")])
-    if out.is_dir() and any(out.iterdir()) and not (out / marker).is_file():
+    from .lock import LOCK_NAME  # a campaign's or search's lock alone: nothing else yet
+    if out.is_dir() and any(p.name != LOCK_NAME for p in out.iterdir()) \
+            and not (out / marker).is_file():
         raise InputErrors([InputError(
             out, "", f"an empty folder or a previous odosil output (with {marker})",
             "a folder with other content: refusing to replace it")])
@@ -74,6 +76,37 @@ def commit_dir(tmp: Path, out: Path) -> None:
     os.replace(tmp, out)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+# What a run needs free on the filesystem of its output folder beyond its streams'
+# estimate (trace.npz, reports, the rest of the folder: about a fifth of the streams),
+# and the least it leaves free while it runs (below this, it is stopped).
+FREE_SPACE_FACTOR = 1.25
+MIN_FREE_BYTES = 64 * 1024 ** 2
+
+
+def free_bytes(folder: Path) -> tuple[Path, int]:
+    """(the nearest existing folder at or above ``folder``, bytes free to an unprivileged
+    user on its filesystem)."""
+    here = Path(folder)
+    while not here.exists() and here != here.parent:
+        here = here.parent
+    st = os.statvfs(here)
+    return here, st.f_bavail * st.f_frsize
+
+
+def check_free_space(out: Path, sc: Scenario) -> None:
+    """Bad input (exit 2, before anything is written) if the filesystem of ``out`` has
+    less free space than the run's estimate needs."""
+    from .scenario import _bytes_text
+    need = sc.estimated_stream_bytes * FREE_SPACE_FACTOR + MIN_FREE_BYTES
+    where, free = free_bytes(out.parent)
+    if free < need:
+        raise InputErrors([InputError(
+            out, "", f"room for the run of {sc.file}: {_bytes_text(need)} free on the "
+            f"filesystem of {where} (its streams are estimated at "
+            f"{_bytes_text(sc.estimated_stream_bytes)} for max_duration_s "
+            f"{sc.data['max_duration_s']:g} s)", f"{_bytes_text(free)} free")])
 
 
 def write_json(path: Path, data: Any) -> None:
@@ -237,9 +270,42 @@ def check_exits(procs: tuple[tuple[str, subprocess.Popen, Path], ...], where: st
         raise err
 
 
+class _OutputGuard:
+    """Checks, while plant | runner run, that the streams stay within ``max_bytes`` and
+    that the filesystem keeps MIN_FREE_BYTES free; the reason to stop them, or None."""
+
+    def __init__(self, folder: Path, max_bytes: float | None):
+        self.folder, self.max_bytes = folder, max_bytes
+
+    def problem(self) -> str | None:
+        from .scenario import _bytes_text
+        if self.max_bytes is None:
+            return None
+        size = 0
+        for name in STREAMS:
+            try:
+                size += (self.folder / name).stat().st_size
+            except OSError:
+                pass
+        if size > self.max_bytes:
+            return (f"its streams reached {_bytes_text(size)}, beyond the limit of "
+                    f"{_bytes_text(self.max_bytes)} (ODOSIL_MAX_STREAM_BYTES)")
+        where, free = free_bytes(self.folder)
+        if free < MIN_FREE_BYTES:
+            return (f"the filesystem of {where} has {_bytes_text(free)} left (it keeps "
+                    f"{_bytes_text(MIN_FREE_BYTES)} free)")
+        return None
+
+
+GUARD_POLL_S = 0.5
+
+
 def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
-                 max_s: float = 0.0, timeout_s: float | None = None) -> None:
-    """plant | runner in ``folder`` (which holds plant_input.json and firmware.params)."""
+                 max_s: float = 0.0, timeout_s: float | None = None,
+                 max_stream_bytes: float | None = None) -> None:
+    """plant | runner in ``folder`` (which holds plant_input.json and firmware.params).
+    With ``max_stream_bytes``, the run is stopped (RunError) once its streams grow
+    beyond it or the filesystem has less than MIN_FREE_BYTES left."""
     plant, runner = paths.binary(paths.PLANT), paths.binary(paths.FW_RUNNER)
     logs = folder / "logs"
     logs.mkdir(exist_ok=True)
@@ -250,23 +316,42 @@ def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
     (logs / "commands.txt").write_text(
         " ".join(plant_cmd) + " |\n    " + " ".join(runner_cmd) + "\n", encoding="utf-8")
     with open(plant_log, "wb") as perr, open(runner_log, "wb") as rerr:
-        p, r = start_pair(folder, (plant_cmd, perr), (runner_cmd, rerr), pipe=True)
-        watcher = _Progress(progress, label, folder / "reports.lcmlog", max_s) \
-            if progress is not None else None
+        procs: tuple = ()
+        watcher = None
         try:
-            if watcher:
+            # a stop signal while the processes start is raised once they are known here
+            # (else one started and not yet returned by Popen would be left running)
+            with defer_stop_signals():
+                procs = p, r = start_pair(folder, (plant_cmd, perr), (runner_cmd, rerr),
+                                          pipe=True)
+            if progress is not None:
+                watcher = _Progress(progress, label, folder / "reports.lcmlog", max_s)
                 watcher.__enter__()
             deadline = None if timeout_s is None else time.monotonic() + timeout_s
+            guard = _OutputGuard(folder, max_stream_bytes)
             for proc in (r, p):
-                left = None if deadline is None else max(0.0, deadline - time.monotonic())
-                proc.wait(timeout=left)
+                while True:
+                    left = None if deadline is None else max(0.0, deadline - time.monotonic())
+                    try:
+                        proc.wait(timeout=GUARD_POLL_S if left is None
+                                  else min(GUARD_POLL_S, left))
+                        break
+                    except subprocess.TimeoutExpired:
+                        if left is not None and left <= GUARD_POLL_S:
+                            raise
+                    why = guard.problem()
+                    if why:
+                        for q in (p, r):
+                            q.kill()
+                            q.wait()
+                        raise RunError(f"the run was stopped: {why}")
         except subprocess.TimeoutExpired:
-            for proc in (p, r):
+            for proc in procs:
                 proc.kill()
                 proc.wait()
             raise RunError(f"the run took more than {timeout_s:g} s of wall time: stopped")
         except BaseException:
-            for proc in (p, r):
+            for proc in procs:
                 proc.kill()
                 proc.wait()
             raise
@@ -308,6 +393,8 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
     paths.binary(paths.PLANT)
     paths.binary(paths.FW_RUNNER)
     paths.lcmtypes_python_dir()
+    check_free_space(out, sc)
+    from .scenario import max_stream_bytes
     clock = _PhaseClock(timings)
     tmp = staging_dir(out)
     try:
@@ -322,7 +409,8 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
             run_udpm_pipeline(tmp, timeout_s=timeout_s)
         else:
             run_pipeline(tmp, progress=progress, label=label or sc.name,
-                         max_s=sc.data["max_duration_s"], timeout_s=timeout_s)
+                         max_s=sc.data["max_duration_s"], timeout_s=timeout_s,
+                         max_stream_bytes=max_stream_bytes())
         clock.lap("pipeline_s")
         spill = tmp / ".columns"
         trace = read_trace(tmp / "inputs.lcmlog", tmp / "reports.lcmlog", sc.algorithms,

@@ -37,6 +37,7 @@ from ..run import check_replaceable, jsonable, write_json
 from .robustness import objective, run_robustness
 from .space import Space, build_scenario, scenario_yaml
 from .store import FalsifyStore
+from ..lock import FolderLock
 
 MARKER = "falsify.json"
 ID_WIDTH = 6
@@ -96,11 +97,33 @@ class Search:
         if resume and not (self.out / MARKER).is_file():
             resume = False  # nothing to resume: a fresh search
         self.out.mkdir(parents=True, exist_ok=True)
+        # one search per folder (lock.py), held until unlock(): after the outputs
+        self.lock = FolderLock(self.out, "odosil falsify").acquire()
+        try:
+            self._open(resume)
+        except BaseException:
+            self.unlock()
+            raise
+
+    def unlock(self) -> None:
+        """Release the folder's lock (falsify() does, once its outputs are written)."""
+        self.lock.release()
+
+    def _open(self, resume: bool) -> None:
+        space = self.space
         if not resume:
             import shutil
             for sub in ("runs", "points", "counterexamples"):
                 shutil.rmtree(self.out / sub, ignore_errors=True)
         self.store = FalsifyStore(self.out, fresh=not resume)
+        if resume:  # never in silence: runs the store lacks run again (same points)
+            from ..store import completed_run_folders
+            records = self.store.records()
+            lost = [rid for rid in completed_run_folders(self.out) if rid not in records]
+            if lost:
+                print(f"odosil falsify: {self.store.path}: lacks {len(lost)} run(s) whose "
+                      f"folders are in {self.out / 'runs'} ({', '.join(lost[:10])}"
+                      f"{' ...' if len(lost) > 10 else ''}): they run again", file=sys.stderr)
         sha = file_sha256(space.file)
         if resume:
             for key, want in (("falsify_space_sha256", sha), ("falsify_seed", str(self.seed))):
