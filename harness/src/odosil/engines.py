@@ -579,8 +579,9 @@ def _serve_loop(inp: Any, out: Any) -> int:
     specs: dict[int, dict] = {}
 
     def orphaned() -> None:
-        for pid in list(live):
-            _kill_run(pid)
+        # the engine is gone (a worker it started while it was being stopped is not in
+        # its list): end the runs and remove their staging folders, as on SIGTERM
+        _end_runs(live, specs)
         os._exit(1)
 
     def stopped(signum: int, frame: object) -> None:
@@ -671,7 +672,13 @@ class LocalEngine:
         except BaseException:  # interrupted (Ctrl-C, SIGTERM): stop the runs in progress
             stopping.set()
             pool.shutdown(wait=False, cancel_futures=True)
-            stop_workers(list(started))
+            done: set[int] = set()
+            while True:  # a worker a run's thread started just before `stopping` too
+                batch = [w for w in list(started) if id(w) not in done]
+                if not batch:
+                    break
+                stop_workers(batch)
+                done.update(id(w) for w in batch)
             kill_live_runs()
             self._started = []
             raise
