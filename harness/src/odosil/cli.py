@@ -1,8 +1,9 @@
 """The ``odosil`` command line.
 
 Exit status: 0 all passed, 1 a scored criterion failed (or a run did not finish),
-2 bad input or usage (one line per problem: ``FILE: KEY.PATH: expected ..., got ...``)
-or a bench that is not built.
+2 bad input or usage (one line per problem: ``FILE: KEY.PATH: expected ..., got ...``),
+a bench that is not built, or outputs that cannot be written (a read-only file system, a
+parent that is a file, a full disk: one line naming the folder or file and why).
 """
 
 from __future__ import annotations
@@ -341,6 +342,10 @@ def main(argv: list[str] | None = None) -> int:
     except OdosilError as exc:
         print(f"odosil {args.command}: {exc}", file=sys.stderr)
         return exc.exit_code
+    except OSError as exc:  # a file or folder that cannot be read or written: one line
+        from .errors import os_error_text
+        print(f"odosil {args.command}: {os_error_text(exc)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print(f"odosil {args.command}: interrupted", file=sys.stderr)
         return 130

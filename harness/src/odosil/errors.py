@@ -51,6 +51,23 @@ class NotBuiltError(OdosilError):
     """A binary or generated file of the build is missing."""
 
 
+class OutputError(OdosilError):
+    """An output folder or file that cannot be written: a read-only file system, a
+    parent that is a file, no permission, a full disk. ``PATH: cannot write ...: why``."""
+
+    def __init__(self, path: str | Path, why: str):
+        self.path = str(path)
+        self.why = why
+        super().__init__(f"{self.path}: cannot write the outputs: {why}")
+
+
+def os_error_text(exc: OSError) -> str:
+    """``FILE: reason`` of an OSError (its file when it names one, e.g. numpy's does not)."""
+    reason = exc.strerror or str(exc)
+    name = exc.filename
+    return f"{name}: {reason}" if name else reason
+
+
 class RunError(OdosilError):
     """A run could not produce scored outputs (a process failed, a stream was bad)."""
 

@@ -34,7 +34,7 @@ import numpy as np
 
 from . import __version__, paths
 from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors, \
-    RunError
+    OutputError, RunError, os_error_text
 from .scenario import Scenario, firmware_params, plant_input_json
 from .plant_figures import plant_figures
 from .trace import read_trace, write_npz
@@ -55,12 +55,36 @@ def check_replaceable(out: Path, marker: str) -> None:
 
 
 def staging_dir(out: Path) -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.parent / f".{out.name}.partial-{os.getpid()}"
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir()
+    """The hidden staging folder next to ``out``; OutputError (exit 2) if it cannot be
+    made there (read-only file system, /proc, a parent that is a file, no permission)."""
+    for parent in (out.parent, *out.parent.parents):
+        if parent.exists() and not parent.is_dir():
+            raise OutputError(out, f"{parent} is a file, not a folder")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.parent / f".{out.name}.partial-{os.getpid()}"
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir()
+    except OSError as exc:
+        raise OutputError(out, os_error_text(exc)) from exc
     return tmp
+
+
+# Below this many free bytes a failed write is taken as the disk being full.
+DISK_FULL_BYTES = 1 << 20
+
+
+def disk_full_text(folder: Path) -> str:
+    """"the file system is full (N bytes, M inodes free)" for FOLDER's, or "" when not."""
+    try:
+        st = os.statvfs(folder)
+    except OSError:
+        return ""
+    free = st.f_bavail * st.f_frsize
+    if free >= DISK_FULL_BYTES and st.f_favail != 0:
+        return ""
+    return f"the file system is full ({free} bytes, {st.f_favail} inodes free)"
 
 
 def commit_dir(tmp: Path, out: Path) -> None:
@@ -221,6 +245,13 @@ def check_exits(procs: tuple[tuple[str, subprocess.Popen, Path], ...], where: st
     problems = []
     code = EXIT_FAILED
     for name, proc, log in procs:
+        if proc.returncode != 0 and _log_empty(log):
+            # its message could not be written: a full disk (the streams are beside the log)
+            full = disk_full_text(log.parent)
+            if full:
+                raise OutputError(log.parent.parent, f"{name} exited {proc.returncode} with "
+                                  f"nothing on stderr: {full}")
+    for name, proc, log in procs:
         if proc.returncode != 0:
             how = (f"was killed by signal {-proc.returncode}" if proc.returncode < 0
                    else f"exited {proc.returncode}")
@@ -235,6 +266,13 @@ def check_exits(procs: tuple[tuple[str, subprocess.Popen, Path], ...], where: st
         err = RunError("\n".join(problems))
         err.exit_code = code
         raise err
+
+
+def _log_empty(log: Path) -> bool:
+    try:
+        return log.stat().st_size == 0
+    except OSError:
+        return True
 
 
 def run_pipeline(folder: Path, progress: TextIO | None = None, label: str = "",
@@ -365,6 +403,13 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
                             rerun or f"odosil run {sc.file} --out DIR")
         commit_dir(tmp, out)
         clock.lap("outputs_s")
+    except OSError as exc:  # writing the outputs: ENOSPC, EROFS, EIO ...
+        full = disk_full_text(tmp)
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise OutputError(out, os_error_text(exc) + (f" ({full})" if full else "")) from exc
+    except OutputError as exc:  # from the pipeline: named after the staging folder
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise OutputError(out, exc.why) from exc
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -363,16 +363,51 @@ _Loader.add_implicit_resolver(
     list("-+0123456789"))
 
 
+# Bounds of a YAML input file (scenario, vehicle, campaign, space, replay mapping): real
+# ones are a few kB and nested 6 deep. PyYAML builds nested values recursively (1 000
+# levels were a RecursionError), and a file is read whole (/dev/zero never ends).
+MAX_YAML_BYTES = 16 * 1024 * 1024
+MAX_YAML_DEPTH = 64
+
+
+def _too_deep(text: str) -> Any:
+    """The mark where mappings and sequences nest deeper than MAX_YAML_DEPTH, or None
+    (PyYAML's parser, unlike its composer, is not recursive)."""
+    depth = 0
+    for event in yaml.parse(text, Loader=_Loader):
+        if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+            depth += 1
+            if depth > MAX_YAML_DEPTH:
+                return event.start_mark
+        elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+            depth -= 1
+    return None
+
+
 def read_yaml(path: Path, what: str) -> Any:
-    """Parse a YAML file; a missing or unreadable file is an InputError."""
+    """Parse a YAML file; a missing, unreadable, too large or too deep file is an
+    InputError."""
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_YAML_BYTES + 1)
+        if len(data) > MAX_YAML_BYTES:
+            raise InputErrors([InputError(path, "", f"a {what} of at most {MAX_YAML_BYTES} bytes",
+                                          "more")])
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise InputErrors([InputError(path, "", f"an existing {what}", "no such file")])
     except (OSError, UnicodeDecodeError) as exc:
         raise InputErrors([InputError(path, "", f"a readable UTF-8 {what}", str(exc))])
     try:
+        mark = _too_deep(text)
+        if mark is not None:
+            raise InputErrors([InputError(
+                path, f"line {mark.line + 1}", f"mappings and lists nested at most "
+                f"{MAX_YAML_DEPTH} deep", "deeper")])
         return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+    except RecursionError:  # not expected below MAX_YAML_DEPTH; one line all the same
+        raise InputErrors([InputError(path, "", f"a {what} nested at most {MAX_YAML_DEPTH} "
+                                      "deep", "a nesting too deep to read")])
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else ""
