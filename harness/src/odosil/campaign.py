@@ -56,7 +56,7 @@ from .errors import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputE
     OdosilError, describe
 from .run import check_replaceable, jsonable, run_scenario, write_json
 from .scenario import load_scenario, read_yaml
-from .schema import ABSENT, Field
+from .schema import ABSENT, Field, text_problem
 from .progress import Progress
 from .store import CampaignStore, canonical_json
 
@@ -152,6 +152,8 @@ def load_campaign(path: str | Path) -> Campaign:
     name = raw.get("name")
     if not isinstance(name, str) or not name:
         bad("name", "a non-empty string", describe(name) if "name" in raw else "nothing")
+    elif text_problem(name):  # report titles, junit.xml
+        bad("name", text_problem(name), describe(name))
     seed = raw.get("seed")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         bad("seed", "an integer >= 0", describe(seed) if "seed" in raw else "nothing")

@@ -29,7 +29,7 @@ from . import sensor_faults as sf
 from . import track3d
 from .errors import InputError, InputErrors, describe
 from .schema import ABSENT, REQUIRED, Field, Validator, fpath, walk, type_text, \
-    constraint_text, default_text
+    constraint_text, default_text, text_problem
 
 ALGORITHMS = ("scmt", "ins_git")
 PHASE_MODES = ("traction", "cruise", "coast", "brake", "emergency", "hold", "reversal")
@@ -908,6 +908,10 @@ def firmware_params(sc: Scenario) -> str:
     """The firmware parameter file (SIL) of docs/interfaces.md."""
     fw = sc.data["firmware"]
     tachos = sc.data["sensors"]["tachometers"]
+    # one "key=value" per line: the name (in a comment) must stay on its line
+    bad = text_problem(sc.name) if isinstance(sc.name, str) else "a string"
+    if bad:
+        raise InputErrors([InputError(sc.file, "name", bad, describe(sc.name))])
     lines = [f"# firmware parameters of scenario {sc.name} (written by odosil {_version()})",
              f"cycle_us={sc.cycle_ns // 1000}",
              f"tacho_count={len(tachos)}"]

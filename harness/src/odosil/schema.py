@@ -10,6 +10,7 @@ or a list of numbers).
 from __future__ import annotations
 
 import math
+import unicodedata
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -101,6 +102,10 @@ class Validator:
             if not isinstance(v, str) or not v:
                 self.problem(path, "a non-empty string", describe(v))
                 return None
+            bad = text_problem(v)
+            if bad:
+                self.problem(path, bad, describe(v))
+                return None
             out = v
         elif k == "vec3":
             if not isinstance(v, list) or len(v) != 3:
@@ -169,6 +174,23 @@ class Validator:
             else:
                 out[key] = _copy(sub.default)
         return out
+
+
+# Every string of a scenario, vehicle, campaign, space or mapping file may reach a generated
+# file: firmware.params (one "key=value" per line), plant_input.json and the plant's stream
+# header, report titles (HTML), junit.xml (XML 1.0 allows no control character, even
+# escaped), folder names. So a string is one line of printable text, of bounded length.
+MAX_STRING = 1024  # a name or a path (PATH_MAX is 4096, but no real one is near)
+
+
+def text_problem(v: str) -> str:
+    """What a string found in a file should be, or "" when it is fine."""
+    if len(v) > MAX_STRING:
+        return f"a string of at most {MAX_STRING} characters"
+    if any(unicodedata.category(c) in ("Cc", "Cs", "Zl", "Zp") or c == "\ufeff" for c in v):
+        return ("a string without control characters (newline, tab, other C0/C1 controls, "
+                "line or paragraph separators)")
+    return ""
 
 
 def _copy(value: Any) -> Any:
