@@ -3,11 +3,15 @@
 #include "odosil/plant/input.hpp"
 #include "odosil/plant/track.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +26,7 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& path, const std::string& expected,
                          const json* got) const {
-    std::string g = got == nullptr ? std::string("nothing (missing key)") : got->dump();
+    std::string g = got == nullptr ? std::string("nothing (missing key)") : shown(*got);
     throw InputError(file_ + ": " + path + ": expected " + expected + ", got " + g);
   }
 
@@ -34,8 +38,8 @@ class Reader {
       if (allowed.count(it.key()) == 0) {
         std::string known;
         for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
-        throw InputError(file_ + ": " + join(path, it.key()) + ": unknown key (expected one of: " +
-                         known + ")");
+        throw InputError(file_ + ": " + join(path, shown_key(it.key())) +
+                         ": unknown key (expected one of: " + known + ")");
       }
     }
   }
@@ -77,10 +81,15 @@ class Reader {
     return v.get<bool>();
   }
 
+  /// A string without control characters: the plant writes strings (scenario, vehicle.name)
+  /// into its stream's header, where the runner and the harness show them.
   std::string string(const json& obj, const std::string& path, const std::string& key) const {
     const json& v = at(obj, path, key, "a string");
     if (!v.is_string()) fail(join(path, key), "a string", &v);
-    return v.get<std::string>();
+    const std::string& s = v.get_ref<const std::string&>();
+    for (const unsigned char c : s)
+      if (c < 0x20 || c == 0x7F) fail(join(path, key), "a string without control characters", &v);
+    return s;
   }
 
   const json& array(const json& obj, const std::string& path, const std::string& key,
@@ -115,6 +124,27 @@ class Reader {
   }
 
   const std::string& file() const { return file_; }
+
+  /// A value as a message shows it: its JSON text (ASCII, control characters escaped), cut to
+  /// kShownMax characters with its full size (a 100 000-zone array is not repeated).
+  static std::string shown(const json& v) {
+    std::string text = v.dump(-1, ' ', true, json::error_handler_t::replace);  // ensure_ascii: DEL and non-ASCII as \uXXXX
+    if (text.size() <= kShownMax) return text;
+    return text.substr(0, kShownMax - 40) + "... (" + std::to_string(text.size()) + " characters)";
+  }
+  /// A key as a message shows it: as is when it is short and made of letters, digits, '_'
+  /// and '-' (every key the plant knows), else quoted as JSON (escaped) and cut.
+  static std::string shown_key(const std::string& key) {
+    bool plain = !key.empty() && key.size() <= 64;
+    for (const unsigned char c : key)
+      plain = plain && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
+    if (plain) return key;
+    // cut inside the quotes (a cut UTF-8 sequence is replaced, not thrown as invalid)
+    const std::string cut = key.size() > 48 ? key.substr(0, 48) + "..." : key;
+    return json(cut).dump(-1, ' ', true, json::error_handler_t::replace);
+  }
+  static constexpr std::size_t kShownMax = 200;
+
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
@@ -668,13 +698,181 @@ static void read_radar_btm_gnss(const Reader& r, const json& s, PlantInput& in) 
   }
 }
 
-PlantInput parse_plant_input_text(const std::string& text, const std::string& file_label) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file_label + ": not valid JSON: " + e.what());
+namespace {
+
+// "byte 1234 (line 5, column 7)" of an offset into the text (0-based byte offset; line and
+// column 1-based, the column in bytes).
+std::string place(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
   }
+  return "byte " + std::to_string(offset) + " (line " + std::to_string(line) + ", column " +
+         std::to_string(col) + ")";
+}
+
+// `text` with every byte that is not printable ASCII as \xNN (nlohmann's "last read" shows
+// the bytes read as they are: a message stays one line of ASCII).
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0xF];
+    }
+  }
+  return out;
+}
+
+// The first offset at which arrays and objects are nested deeper than kMaxInputDepth, or
+// npos. Brackets inside strings do not count. (nlohmann's parser is iterative, but a value
+// nested 200 000 deep is destroyed and printed recursively: the stack overflowed.)
+std::size_t too_deep_at(const std::string& text) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxInputDepth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
+// nlohmann's DOM builder, which also keeps the key path of the value being read, so that
+// a parse error (a syntax error, or a number beyond a double such as 1e999, which
+// nlohmann's json::parse throws as an out_of_range without a place) names where it is.
+class PlacedSax : public nlohmann::detail::json_sax_dom_parser<json> {
+  using Base = nlohmann::detail::json_sax_dom_parser<json>;
+  struct Frame {
+    bool array;
+    std::string key;        // object: the key whose value is being read ("" between)
+    std::size_t items = 0;  // array: values begun so far
+  };
+
+ public:
+  explicit PlacedSax(json& root) : Base(root, false) {}
+
+  bool null() { begin(); return done(Base::null()); }
+  bool boolean(bool v) { begin(); return done(Base::boolean(v)); }
+  bool number_integer(number_integer_t v) { begin(); return done(Base::number_integer(v)); }
+  bool number_unsigned(number_unsigned_t v) { begin(); return done(Base::number_unsigned(v)); }
+  bool number_float(number_float_t v, const string_t& s) { begin(); return done(Base::number_float(v, s)); }
+  bool string(string_t& v) { begin(); return done(Base::string(v)); }
+  bool binary(binary_t& v) { begin(); return done(Base::binary(v)); }
+  bool start_object(std::size_t n) {
+    begin();
+    frames_.push_back({false, "", 0});
+    return Base::start_object(n);
+  }
+  bool key(string_t& k) {
+    frames_.back().key = k;
+    return Base::key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    return done(Base::end_object());
+  }
+  bool start_array(std::size_t n) {
+    begin();
+    frames_.push_back({true, "", 0});
+    return Base::start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return done(Base::end_array());
+  }
+  bool parse_error(std::size_t position, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& ex) {
+    error_ = true;
+    position_ = position;
+    what_ = ex.what();
+    return false;
+  }
+
+  bool failed() const { return error_; }
+  /// nlohmann's position is the count of bytes read, the offending one included.
+  std::size_t offset() const { return position_ == 0 ? 0 : position_ - 1; }
+  const std::string& what() const { return what_; }
+  /// Key path of the value being read when the error came ("" at the top).
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      const bool last = i + 1 == frames_.size();
+      if (f.array) {
+        // the value being read: a container begun (not last), or the next item
+        const std::size_t index = last ? f.items : (f.items == 0 ? 0 : f.items - 1);
+        p += "[" + std::to_string(index) + "]";
+      } else if (!f.key.empty() || !last) {
+        const std::string k = Reader::shown_key(f.key);
+        p += p.empty() ? k : "." + k;
+      }
+    }
+    return p;
+  }
+
+ private:
+  void begin() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().items;
+  }
+  // a value read whole: its object's key no longer names what is being read
+  bool done(bool ok) {
+    if (!frames_.empty() && !frames_.back().array) frames_.back().key.clear();
+    return ok;
+  }
+  std::vector<Frame> frames_;
+  bool error_ = false;
+  std::size_t position_ = 0;
+  std::string what_;
+};
+
+// The document: at most kMaxInputBytes and kMaxInputDepth, valid JSON, every number a
+// finite double; else an InputError "FILE: byte N (line L, column C)[, key PATH]: ...".
+json parse_document(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxInputBytes)
+    throw InputError(file + ": " + place(text, kMaxInputBytes) + ": expected a plant input of at most " +
+                     std::to_string(kMaxInputBytes) + " bytes, got " + std::to_string(text.size()));
+  const std::size_t deep = too_deep_at(text);
+  if (deep != std::string::npos)
+    throw InputError(file + ": " + place(text, deep) + ": expected arrays and objects nested at most " +
+                     std::to_string(kMaxInputDepth) + " deep, got deeper");
+  json doc;
+  PlacedSax sax(doc);
+  const bool ok = json::sax_parse(text, &sax);
+  if (!ok || sax.failed()) {
+    const std::string key = sax.path();
+    std::string what = sax.what();
+    const std::size_t brk = what.find("] ");  // "[json.exception.parse_error.101] ..."
+    if (what.rfind("[json.exception.", 0) == 0 && brk != std::string::npos) what = what.substr(brk + 2);
+    const std::size_t at = what.find(": ");  // "parse error at line 1, column 2: ..." (given above)
+    if (what.rfind("parse error at line ", 0) == 0 && at != std::string::npos) what = what.substr(at + 2);
+    what = printable(what);
+    if (what.size() > Reader::kShownMax)  // "last read: '<a whole long string>'"
+      what = what.substr(0, Reader::kShownMax - 40) + "... (" + std::to_string(what.size()) + " characters)";
+    throw InputError(file + ": " + place(text, sax.offset()) + (key.empty() ? "" : ", key " + key) +
+                     ": expected valid JSON with finite numbers, got " + what);
+  }
+  return doc;
+}
+
+}  // namespace
+
+PlantInput parse_plant_input_text(const std::string& text, const std::string& file_label) {
+  const json doc = parse_document(text, file_label);
   const Reader r(file_label);
   r.object(doc, "", {"scenario", "seed", "cycle_s", "max_duration_s", "vehicle", "train", "track",
                      "driver", "sensors", "switches"});
@@ -900,11 +1098,31 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
 }
 
 PlantInput parse_plant_input_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot be opened");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_plant_input_text(ss.str(), path);
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw InputError(path + ": cannot be opened: " + std::strerror(errno));
+  // Read at most kMaxInputBytes + 1 bytes: /dev/zero, /dev/urandom or a pipe that never
+  // ends is refused once it is larger than any plant input may be.
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const std::size_t want = std::min(buf.size(), kMaxInputBytes + 1 - text.size());
+    const std::size_t n = std::fread(buf.data(), 1, want, f);
+    text.append(buf.data(), n);
+    if (text.size() > kMaxInputBytes) {
+      std::fclose(f);
+      throw InputError(path + ": byte " + std::to_string(kMaxInputBytes) + ": expected a plant input of at most " +
+                       std::to_string(kMaxInputBytes) + " bytes, got more");
+    }
+    if (n < want) {
+      const int err = errno;
+      const bool failed = std::ferror(f) != 0;
+      std::fclose(f);
+      if (failed)
+        throw InputError(path + ": byte " + std::to_string(text.size()) + ": cannot be read: " + std::strerror(err));
+      break;
+    }
+  }
+  return parse_plant_input_text(text, path);
 }
 
 }  // namespace odosil::plant

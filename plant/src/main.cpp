@@ -15,20 +15,37 @@ namespace {
 int usage(const char* why) {
   std::fprintf(stderr, "odosil-plant: %s\nusage: odosil-plant --input FILE [--out FILE|-] [--lcm URL [--no-lockstep] [--realtime]\n"
                        "                    [--lockstep-window EVENTS]] [--progress]   (at least one of --out, --lcm)\n"
+                       "       odosil-plant --input FILE --check   (validate FILE only: exit 0, or 2 naming the problem)\n"
                        "       odosil-plant --version\n", why);
   return 2;
+}
+
+// Reads and validates the input: 0, or 2 with the one-line message (file and place).
+int read_input(const std::string& input, odosil::plant::PlantInput& in) {
+  try {
+    in = odosil::plant::parse_plant_input_file(input);
+  } catch (const odosil::plant::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {  // none is expected (fuzz_plant_input checks it)
+    std::fprintf(stderr, "odosil-plant: %s: could not be read: %s\n", input.c_str(), e.what());
+    return 2;
+  }
+  return 0;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string input, output;
-  bool progress = false;
+  bool progress = false, check_only = false;
   odosil::plant::LcmLinkOptions lcm_opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--version") {
       std::printf("%s\n", odosil::plant::kProducer);
       return 0;
+    } else if (a == "--check") {
+      check_only = true;
     } else if (a == "--progress") {
       progress = true;
     } else if (a == "--no-lockstep") {
@@ -50,18 +67,18 @@ int main(int argc, char** argv) {
       return usage(("unknown or incomplete argument: " + a).c_str());
     }
   }
+  if (check_only && !input.empty() && output.empty() && lcm_opt.url.empty()) {
+    odosil::plant::PlantInput in;
+    return read_input(input, in);
+  }
+  if (check_only) return usage("--check takes --input FILE only");
   if (input.empty() || (output.empty() && lcm_opt.url.empty()))
     return usage("--input and one of --out, --lcm are required");
   if (lcm_opt.url.empty() && (lcm_opt.realtime || !lcm_opt.lockstep))
     return usage("--realtime and --no-lockstep apply to --lcm only");
 
   odosil::plant::PlantInput in;
-  try {
-    in = odosil::plant::parse_plant_input_file(input);
-  } catch (const odosil::plant::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  if (const int rc = read_input(input, in); rc != 0) return rc;
   try {
     std::unique_ptr<odosil::plant::LcmLink> link;
     if (!lcm_opt.url.empty()) link = std::make_unique<odosil::plant::LcmLink>(lcm_opt);

@@ -26,6 +26,7 @@ add_executable(odosil_plant_tests
   plant_tacho_lines_test.cpp
   plant_tacho_solver_test.cpp
   plant_reversal_test.cpp
+  plant_hostile_input_test.cpp
   plant_test_support.cpp)
 set_target_properties(odosil_plant_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(odosil_plant_tests PRIVATE -Wall -Wextra -Werror -ffp-contract=off)

@@ -3,6 +3,7 @@
 // (unknown, missing, wrong type, out of range) and throws InputError naming the key path.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -235,9 +236,21 @@ struct PlantInput {
   Vehicle3dParams vehicle3d;  ///< vehicle.full3d (optional; every key optional, defaults hs-bobo)
 };
 
+/// Bounds of a plant input document (docs/interfaces.md, "Plant input"). A real input is a
+/// few kB and nested 5 deep (track.irregularities.alignment.samples_m[]); the bounds are
+/// far above that and keep the parser's memory and stack bounded whatever the bytes are
+/// (a file, /dev/zero, a pipe that never ends). Beyond them the input is an InputError.
+inline constexpr std::size_t kMaxInputBytes = 64U * 1024U * 1024U;  ///< 64 MiB
+inline constexpr std::size_t kMaxInputDepth = 64;  ///< arrays and objects inside each other
+
 /// Parses and validates a plant input document. `file_label` prefixes error messages.
+/// Every problem, including bytes that are not JSON, too deep a nesting, a number that
+/// does not fit a double and a document above kMaxInputBytes, is an InputError naming the
+/// file and the place (the key path, or the byte offset, line and column); nothing else
+/// is thrown for any input (fuzz/fuzz_plant_input.cpp checks it).
 PlantInput parse_plant_input_text(const std::string& text, const std::string& file_label);
-/// Reads FILE and parses it; a missing file is an InputError too.
+/// Reads FILE (at most kMaxInputBytes + 1 bytes of it) and parses it; a missing,
+/// unreadable or too large file is an InputError too.
 PlantInput parse_plant_input_file(const std::string& path);
 
 }  // namespace odosil::plant
