@@ -39,6 +39,7 @@ ADHESION_MODELS = ("polach", "energy", "hysteretic")
 UNTIL_KEYS = ("speed_kmh", "distance_m", "time_s", "duration_s", "standstill")
 CAN_BITRATES = (125000, 250000, 500000, 1000000)
 KMH_PER_MPS = 3.6
+MAX_SPEED_KMH = 540.0    # the plant's 150 m/s
 TACHO_MAX = 2            # ODO_TACHO_MAX of firmware/include/odo/odo.h
 
 
@@ -57,69 +58,82 @@ DAVIS = {
     "c_N_per_mps2": _f("Davis resistance, term in speed squared", minimum=0),
 }
 WHEELSET = Field("map", "one wheelset, leading first", REQUIRED, fields={
-    "wheel_diameter_m": _f("true rolling diameter", minimum=0, exclusive_minimum=True),
+    "wheel_diameter_m": _f("true rolling diameter", minimum=0.1, maximum=3.0),
     "inertia_kgm2": _f("polar moment of inertia of the wheelset",
                        minimum=0, exclusive_minimum=True),
     "powered": Field("bool", "driven by a traction motor"),
     "braked": Field("bool", "has a brake"),
 })
 _POS = {"minimum": 0, "exclusive_minimum": True}
+# The plant's own bounds (plant/src/input.cpp), checked here first so that a problem names
+# the scenario's key (tests/harness/test_harness_checks_plant_limits_first.py).
+_PERIOD = {"minimum": 1e-4, "maximum": 1.0}           # controller sample periods
+_LAG = {"minimum": 1e-3, "maximum": 100.0}            # first-order time constants
+_VALVE = {"minimum": 1e-4, "maximum": 10.0}           # EVR, EVS valve lags
 ANTI_SLIP = {
-    "control_period_s": _f("sample period of the anti-slip controller", **_POS),
+    "control_period_s": _f("sample period of the anti-slip controller", **_PERIOD),
     "slip_threshold_min_mps": _f("speed criterion: wheel above the reference by more than "
-                                 "max(this, fraction * v_ref)", minimum=0),
+                                 "max(this, fraction * v_ref)", minimum=0, maximum=50.0),
     "slip_threshold_fraction": _f("speed criterion, part proportional to the reference speed",
                                   minimum=0, maximum=1),
     "accel_threshold_mps2": _f("acceleration criterion: peripheral acceleration above this",
-                               **_POS),
-    "ref_accel_max_mps2": _f("the reference speed rises at most this fast", **_POS),
+                               **_POS, maximum=100.0),
+    "ref_accel_max_mps2": _f("the reference speed rises at most this fast", **_POS,
+                             maximum=20.0),
     "torque_reduced_fraction": _f("torque factor set when slip is detected", minimum=0, maximum=1),
-    "torque_ramp_per_s": _f("rate at which the torque factor is given back", **_POS),
+    "torque_ramp_per_s": _f("rate at which the torque factor is given back", **_POS,
+                            maximum=100.0),
 }
 TRACTION = {
     "max_torque_per_axle_Nm": _f("traction torque limit per powered axle", minimum=0),
     "max_power_per_axle_W": _f("traction power limit per powered axle", minimum=0),
-    "torque_time_constant_s": _f("first-order rise/fall of the motor torque", **_POS),
+    "torque_time_constant_s": _f("first-order rise/fall of the motor torque", **_LAG),
     "motor_inertia_kgm2": _f("motor rotor inertia, reduced to the axle as J * gear_ratio^2",
                              minimum=0),
-    "gear_ratio": _f("motor speed / axle speed", **_POS),
+    "gear_ratio": _f("motor speed / axle speed", **_POS, maximum=100.0),
     "anti_slip": Field("map", "anti-slip controller", REQUIRED, fields=ANTI_SLIP),
 }
 WSP = {
-    "control_period_s": _f("sample period of the WSP", **_POS),
-    "min_speed_mps": _f("below this reference speed the WSP is idle", minimum=0),
+    "control_period_s": _f("sample period of the WSP", **_PERIOD),
+    "min_speed_mps": _f("below this reference speed the WSP is idle", minimum=0, maximum=50.0),
     "slip_threshold_min_mps": _f("speed criterion: wheel below the reference by more than "
-                                 "max(this, fraction * v_ref)", minimum=0),
+                                 "max(this, fraction * v_ref)", minimum=0, maximum=50.0),
     "slip_threshold_fraction": _f("speed criterion, part proportional to the reference speed",
                                   minimum=0, maximum=1),
     "decel_threshold_mps2": _f("acceleration criterion: peripheral deceleration above this",
-                               **_POS),
+                               **_POS, maximum=100.0),
     "accel_threshold_mps2": _f("acceleration criterion: peripheral re-acceleration above this",
-                               **_POS),
-    "ref_decel_max_mps2": _f("the reference speed falls at most this fast", **_POS),
-    "ref_accel_max_mps2": _f("the reference speed rises at most this fast", **_POS),
-    "release_period_s": _f("one braked axle in turn is released every period", **_POS),
-    "release_min_duration_s": _f("shortest periodic release", minimum=0),
-    "release_max_duration_s": _f("longest periodic release", minimum=0),
+                               **_POS, maximum=100.0),
+    "ref_decel_max_mps2": _f("the reference speed falls at most this fast", **_POS,
+                             maximum=20.0),
+    "ref_accel_max_mps2": _f("the reference speed rises at most this fast", **_POS,
+                             maximum=20.0),
+    "release_period_s": _f("one braked axle in turn is released every period", **_POS,
+                           maximum=1000.0),
+    "release_min_duration_s": _f("shortest periodic release", minimum=0, maximum=100.0),
+    "release_max_duration_s": _f("longest periodic release (>= release_min_duration_s)",
+                                 minimum=0, maximum=100.0),
     "release_end_accel_mps2": _f("a release ends when the axle accelerates less than this",
-                                 minimum=0),
+                                 minimum=0, maximum=100.0),
 }
 BRAKE = {
-    "service_pressure_Pa": _f("brake cylinder pressure at full-service demand 1", minimum=0),
-    "emergency_pressure_Pa": _f("brake cylinder pressure in emergency", minimum=0),
-    "distributor_fill_time_constant_s": _f("distributor lag when the pressure rises", **_POS),
-    "distributor_empty_time_constant_s": _f("distributor lag when the pressure falls", **_POS),
-    "evr_time_constant_s": _f("EVR valve (holds / restores pressure) opening lag", **_POS),
-    "evs_time_constant_s": _f("EVS valve (vents the cylinder) opening lag", **_POS),
-    "cylinder_fill_time_constant_s": _f("cylinder filling through the open EVR", **_POS),
-    "cylinder_vent_time_constant_s": _f("cylinder venting through the EVS orifice", **_POS),
+    "service_pressure_Pa": _f("brake cylinder pressure at full-service demand 1", minimum=0,
+                              maximum=2e6),
+    "emergency_pressure_Pa": _f("brake cylinder pressure in emergency", minimum=0, maximum=2e6),
+    "distributor_fill_time_constant_s": _f("distributor lag when the pressure rises", **_LAG),
+    "distributor_empty_time_constant_s": _f("distributor lag when the pressure falls", **_LAG),
+    "evr_time_constant_s": _f("EVR valve (holds / restores pressure) opening lag", **_VALVE),
+    "evs_time_constant_s": _f("EVS valve (vents the cylinder) opening lag", **_VALVE),
+    "cylinder_fill_time_constant_s": _f("cylinder filling through the open EVR", **_LAG),
+    "cylinder_vent_time_constant_s": _f("cylinder venting through the EVS orifice", **_LAG),
     "clamp_force_per_pressure_N_per_Pa": _f("pad clamping force per cylinder pressure",
-                                            minimum=0),
-    "friction_radius_m": _f("effective radius of the pad friction force", **_POS),
+                                            minimum=0, maximum=100.0),
+    "friction_radius_m": _f("effective radius of the pad friction force", **_POS,
+                            maximum=2.0),
     "pad_mu": _f("pad friction coefficient at standstill", minimum=0, maximum=1),
     "pad_mu_speed_a_s_per_m": _f("pad friction mu(v) = pad_mu (1 + a|v|)/(1 + b|v|): a",
-                                 minimum=0),
-    "pad_mu_speed_b_s_per_m": _f("pad friction speed law: b", minimum=0),
+                                 minimum=0, maximum=10.0),
+    "pad_mu_speed_b_s_per_m": _f("pad friction speed law: b", minimum=0, maximum=10.0),
     "wsp": Field("map", "wheel slide protection", REQUIRED, fields=WSP),
 }
 VEHICLE = Field("map", "a vehicle preset", REQUIRED, fields={
@@ -139,21 +153,22 @@ VEHICLE = Field("map", "a vehicle preset", REQUIRED, fields={
     "brake": Field("map", "pneumatic brake and wheel slide protection", REQUIRED, fields=BRAKE),
     "contact": Field("map", "wheel-rail contact law (Polach)", REQUIRED, fields={
         "law": Field("str", "creep-force law", choices=("polach",)),
-        "kA": _f("Polach reduction factor, adhesion area", minimum=0),
-        "kS": _f("Polach reduction factor, slip area", minimum=0),
-        "A": _f("Polach ratio of friction at infinite to zero slip velocity", minimum=0),
+        "kA": _f("Polach reduction factor, adhesion area", **_POS),
+        "kS": _f("Polach reduction factor, slip area", **_POS),
+        "A": _f("Polach ratio of friction at infinite to zero slip velocity", minimum=0,
+                maximum=1.0),
         "B_s_per_m": _f("Polach exponential friction decrease", minimum=0),
         "creep_stiffness_N": _f("creep-force stiffness at small creepage",
                                 minimum=0, exclusive_minimum=True),
         "v_reg_mps": _f("speed below which creepage is regularised",
-                        minimum=0, exclusive_minimum=True),
+                        minimum=1e-4, maximum=10.0),
     }),
 })
 
 # ---- the scenario -------------------------------------------------------------------
 ZONE_GRADIENT = Field("map", "a gradient zone", REQUIRED, fields={
     "from_m": _f("start of the zone along the track", minimum=0),
-    "permille": _f("gradient, rising positive (towards A)"),
+    "permille": _f("gradient, rising positive (towards A)", minimum=-100.0, maximum=100.0),
 })
 ZONE_ADHESION = Field("map", "an adhesion zone", REQUIRED, fields={
     "from_m": _f("start of the zone along the track", minimum=0),
@@ -180,12 +195,12 @@ ZONE_ADHESION = Field("map", "an adhesion zone", REQUIRED, fields={
 UNTIL = Field("map", "when the phase ends: exactly one key", REQUIRED, fields={
     "speed_kmh": _f("speed in the direction of travel reached (rising in traction, falling "
                     "in braking): |v| while the train moves the way the direction handle is set",
-                    ABSENT, minimum=0),
+                    ABSENT, minimum=0, maximum=MAX_SPEED_KMH),
     "distance_m": _f("track position reached, either way (crossed downwards when going back)",
                      ABSENT, minimum=0),
-    "time_s": _f("absolute simulated time reached", ABSENT, minimum=0),
+    "time_s": _f("absolute simulated time reached", ABSENT, minimum=0, maximum=1e7),
     "duration_s": _f("time spent in this phase (`reversal`: from the instant the handle "
-                     "flips, at rest)", ABSENT, minimum=0),
+                     "flips, at rest)", ABSENT, minimum=0, maximum=1e7),
     "standstill": Field("bool", "the train has stopped (must be true)", ABSENT),
 })
 PHASE = Field("map", "one driver phase", REQUIRED, fields={
@@ -240,7 +255,7 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
             "c_N_per_mps2": _f("term in speed squared", 0.0, minimum=0),
         }),
         "trailing_brake_decel_mps2": _f("deceleration the trailing brakes give at full "
-                                        "demand", 0.0, minimum=0),
+                                        "demand", 0.0, minimum=0, maximum=20.0),
     }),
     "track": _map("the track", {
         "length_m": _f("track length", minimum=0, exclusive_minimum=True, maximum=1e7),
@@ -256,7 +271,7 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
         "irregularities": track3d.IRREGULARITIES,
     }, default=REQUIRED),
     "driver": _map("the driver's commands", {
-        "initial_speed_kmh": _f("speed at the start", 0.0, minimum=0),
+        "initial_speed_kmh": _f("speed at the start", 0.0, minimum=0, maximum=MAX_SPEED_KMH),
         "initial_position_m": _f("track position of the train at the start (zone maps, "
                                  "balises and faults by position are track positions; the "
                                  "truth `s_true_m` is the displacement from here); absent: 0",
@@ -272,7 +287,8 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
         # docs/imu-calibration.md and tests/harness/test_imu_calibration.py); the in-run
         # random walks are class-typical values (1.2 s of recording cannot show them).
         "imu": _map("the inertial measurement unit", {
-            "rate_hz": _f("sample rate", 200.0, minimum=0, exclusive_minimum=True),
+            "rate_hz": _f("sample rate", 200.0, minimum=0, exclusive_minimum=True,
+                          maximum=10000.0),
             "lever_arm_m": Field("vec3", "position from the reference point (x fwd, y left, "
                                  "z up)", [0.0, 0.0, 0.0]),
             "mounting_rpy_rad": Field("vec3", "sensor axes relative to the carbody: roll, "
@@ -723,6 +739,12 @@ def _check_zone_map(v: Validator, zones: list[dict], path: str, length_m: float)
 
 
 def _check_semantics(v: Validator, d: dict, vehicle: dict) -> None:
+    wsp = vehicle.get("brake", {}).get("wsp", {})
+    lo, hi = wsp.get("release_min_duration_s"), wsp.get("release_max_duration_s")
+    if isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and hi < lo:
+        v.problem("vehicle.overrides.brake.wsp.release_max_duration_s"
+                  if "overrides" in d["vehicle"] else "vehicle (its brake.wsp.release_max_duration_s)",
+                  f"a number >= release_min_duration_s = {lo:g}", describe(hi))
     check_faults(v, d["sensors"]["can"]["faults"] or [], "sensors.can.faults",
                  d["max_duration_s"])
     track = d["track"]
