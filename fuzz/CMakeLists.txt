@@ -1,7 +1,7 @@
 # odosil fuzz targets (issue #9): libFuzzer, coverage-guided, with ASan + UBSan. A build of
 # its own, with clang, not part of the gcc host build:
 #
-#   CC=clang cmake -S fuzz -B build/fuzz -G Ninja && cmake --build build/fuzz
+#   CC=clang CXX=clang++ cmake -S fuzz -B build/fuzz -G Ninja && cmake --build build/fuzz
 #   scripts/fuzz                 bounded run of every target (the test suite's, ~1 min)
 #   scripts/fuzz --long 3600     one hour per target
 #
@@ -10,10 +10,11 @@
 #   fuzz_git        tachometer processing on arbitrary capture registers (git.c)
 #   fuzz_odo_step   odo_init + odo_step on arbitrary HAL inputs (the whole core)
 #   fuzz_runner     the SIL runner's event-stream reader and decoders (odosil_fw_runner.c)
+#   fuzz_plant_input  the plant's input parser on arbitrary plant_input.json bytes (input.cpp)
 cmake_minimum_required(VERSION 3.20)
-project(odosil_fuzz LANGUAGES C)
-if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "fuzz/: libFuzzer needs clang (configure with CC=clang)")
+project(odosil_fuzz LANGUAGES C CXX)
+if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "fuzz/: libFuzzer needs clang (configure with CC=clang CXX=clang++)")
 endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -68,3 +69,17 @@ odosil_fuzz_target(fuzz_runner fuzz_runner.c ${FW}/ports/sil/odosil_fw_runner.c
   ${FW}/ports/sil/sil_lcm_input.c ${FW}/ports/sil/sil_socketcan.c)
 set_source_files_properties(${FW}/ports/sil/odosil_fw_runner.c PROPERTIES COMPILE_DEFINITIONS "main=odosil_fw_runner_main")
 target_link_libraries(fuzz_runner PRIVATE fz_sil_port odosil_lcmtypes_c PkgConfig::LCM m)
+
+# The plant's input parser with the geometry and irregularity checks it runs at parse time
+# (the shipped sources, built here with the fuzz instrumentation).
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+set(PLANT ${ODOSIL_ROOT}/plant)
+add_executable(fuzz_plant_input fuzz_plant_input.cpp ${PLANT}/src/input.cpp ${PLANT}/src/track.cpp
+  ${PLANT}/src/track_geometry.cpp ${PLANT}/src/track_irregularity.cpp ${PLANT}/src/prng.cpp
+  ${PLANT}/src/radar.cpp ${PLANT}/src/e2e_crc8.cpp)
+set_target_properties(fuzz_plant_input PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(fuzz_plant_input PRIVATE ${PLANT}/include)
+target_compile_options(fuzz_plant_input PRIVATE ${FUZZ_SAN} -Wall -Wextra -ffp-contract=off)
+target_link_options(fuzz_plant_input PRIVATE ${FUZZ_LINK})
+target_link_libraries(fuzz_plant_input PRIVATE odosil_lcmtypes_cpp Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -1,7 +1,9 @@
 """Writes the seed corpora of the fuzz targets (fuzz/corpus/<target>/) from real streams:
 the first events of golden vectors' event streams (vectors/golden/*/inputs.lcmlog) and the
 IMU frames and tachometer edge counts found in them, each in its target's input format
-(see the comment at the top of fuzz/fuzz_<target>.c). Run once after a contract change:
+(see the comment at the top of fuzz/fuzz_<target>.c), and the plant inputs
+(plant_input.json) of golden vectors' scenarios for fuzz_plant_input. Run once after a
+contract change:
 
     .venv/bin/python fuzz/make_seeds.py build/host
 """
@@ -16,6 +18,10 @@ sys.path.insert(0, str(Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build/
 from odosil_lcm import can_frame_t, git_edges_t  # noqa: E402
 
 VECTORS = ["nominal", "timer-wrap", "imu-absent", "rollback", "braking-to-stop"]
+# plant inputs: a longitudinal run, the 3D track and vehicle, irregularities, sensor and
+# CAN faults, a reversal, the radar's surfaces
+PLANT_VECTORS = ["nominal", "curve", "irregular", "fault-pulse-loss", "fault-can-crc",
+                 "fault-radar-poor-surface", "reversal", "degraded-adhesion"]
 OUT = ROOT / "fuzz/corpus"
 
 
@@ -89,5 +95,14 @@ def main():
         write("fuzz_odo_step", name, bytes(o))
 
 
+def plant_input_seeds():
+    sys.path.insert(0, str(ROOT / "harness/src"))
+    from odosil.scenario import load_scenario, plant_input_json
+    for name in PLANT_VECTORS:
+        sc = load_scenario(ROOT / "vectors/golden" / name / "scenario.yaml")
+        write("fuzz_plant_input", name + ".json", plant_input_json(sc).encode())
+
+
 if __name__ == "__main__":
     main()
+    plant_input_seeds()
