@@ -90,7 +90,7 @@ def test_every_string_key_of_the_schema_refuses_a_newline(schema):
                                   for p in v.problems), (path, [str(p) for p in v.problems])
 
 
-def test_campaign_and_space_names_are_checked(tmp_path):
+def test_the_campaign_name_is_checked(tmp_path):
     from odosil.campaign import load_campaign
     camp = tmp_path / "c.yaml"
     camp.write_text(yaml.safe_dump({"name": "c\nd", "runs": [{"id": "a", "scenario": "s.yaml"}]}))
