@@ -730,8 +730,9 @@ std::string printable(const std::string& text) {
 }
 
 // The first offset at which arrays and objects are nested deeper than kMaxInputDepth, or
-// npos. Brackets inside strings do not count. (nlohmann's parser is iterative, but a value
-// nested 200 000 deep is destroyed and printed recursively: the stack overflowed.)
+// npos. Brackets inside strings do not count. (nlohmann's parser is iterative, but its
+// serializer is not: an array nested 200 000 deep, printed in the refusal's message,
+// overflowed the stack.)
 std::size_t too_deep_at(const std::string& text) {
   std::size_t depth = 0;
   bool in_string = false, escaped = false;

@@ -58,7 +58,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 }
 
 TEST(HostileInput, NestingBeyondTheDepthBoundIsExit2WithItsByteOffset) {
-  // was: SIGSEGV (the nested value printed and destroyed recursively)
+  // was: SIGSEGV (the refusal printed the nested value with a recursive serializer)
   const std::string deep = std::string(200000, '[') + std::string(200000, ']');
   const std::string path = write_temp("deep.json", deep);
   const Exit e = run_binary(path);
