@@ -105,3 +105,13 @@ def test_a_value_the_harness_accepts_the_plant_accepts(base, plant, tmp_path):
             if why:
                 missing.append(f"{dotted} = {probe!r}: harness accepted, plant refused ({why})")
     assert not missing, f"{len(missing)} limits the harness does not check:\n" + "\n".join(missing)
+
+
+def test_a_zero_curve_radius_is_an_input_error_not_a_traceback():
+    """Found by the property above: track.horizontal[1].radius_m = 0 was reported as too
+    tight, then divided by (ZeroDivisionError traceback)."""
+    scenario = GOLDEN / "curve" / "scenario.yaml"
+    with pytest.raises(InputErrors) as err:
+        load_scenario(scenario, overrides={"track.horizontal.1.radius_m": 0.0})
+    assert [p.key_path for p in err.value.problems] == ["track.horizontal[1].radius_m"], \
+        [str(p) for p in err.value.problems]

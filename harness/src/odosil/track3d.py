@@ -44,7 +44,7 @@ _POS = {"minimum": 0, "exclusive_minimum": True}
 ELEMENT = Field("map", "one alignment element", REQUIRED, fields={
     "kind": Field("str", "`straight`, `clothoid` (curvature and cant linear from the previous "
                   "element's end values to this element's) or `circular`", choices=ELEMENT_KINDS),
-    "length_m": _f("length along the track", **_POS),
+    "length_m": _f("length along the track", **_POS, maximum=1e7),
     "radius_m": _f("radius at the element's end, signed: > 0 curves left, < 0 right "
                    "(circular: required; clothoid: absent = ends on a straight; straight: "
                    "absent)", ABSENT),
@@ -91,17 +91,18 @@ IRREGULARITIES = Field("map", "imposed rail displacements (full3d model only): `
 # ---- vehicle file keys ----------------------------------------------------------------
 _FULL3D_NUM = {
     "wheelset_mass_kg": ("wheelset mass (with axle-hung parts)", _POS),
-    "carbody_cg_height_m": ("carbody centre of mass over top of rail", _POS),
-    "bogie_cg_height_m": ("bogie frame centre of mass over top of rail", _POS),
-    "secondary_height_m": ("air spring top plane over top of rail", _POS),
-    "traction_rod_height_m": ("traction rod over top of rail", _POS),
-    "coupler_height_m": ("rear coupler over top of rail", _POS),
-    "coupler_half_length_m": ("carbody centre to rear coupler", _POS),
-    "primary_half_spacing_m": ("axlebox lateral semi-spacing", _POS),
-    "secondary_half_spacing_m": ("air spring lateral semi-spacing", _POS),
-    "yaw_damper_half_spacing_m": ("anti-yaw damper lateral semi-spacing", _POS),
+    "carbody_cg_height_m": ("carbody centre of mass over top of rail", {**_POS, "maximum": 10.0}),
+    "bogie_cg_height_m": ("bogie frame centre of mass over top of rail", {**_POS, "maximum": 5.0}),
+    "secondary_height_m": ("air spring top plane over top of rail", {**_POS, "maximum": 10.0}),
+    "traction_rod_height_m": ("traction rod over top of rail", {**_POS, "maximum": 10.0}),
+    "coupler_height_m": ("rear coupler over top of rail", {**_POS, "maximum": 10.0}),
+    "coupler_half_length_m": ("carbody centre to rear coupler", {**_POS, "maximum": 100.0}),
+    "primary_half_spacing_m": ("axlebox lateral semi-spacing", {**_POS, "maximum": 3.0}),
+    "secondary_half_spacing_m": ("air spring lateral semi-spacing", {**_POS, "maximum": 3.0}),
+    "yaw_damper_half_spacing_m": ("anti-yaw damper lateral semi-spacing", {**_POS, "maximum": 3.0}),
     "secondary_lateral_damper_Ns_per_m": ("secondary lateral damper, per bogie", {"minimum": 0}),
-    "bump_stop_clearance_m": ("lateral bump stop clearance carbody-bogie", {"minimum": 0}),
+    "bump_stop_clearance_m": ("lateral bump stop clearance carbody-bogie",
+                              {"minimum": 0, "maximum": 1.0}),
     "bump_stop_k_N_per_m": ("lateral bump stop stiffness beyond the clearance", {"minimum": 0}),
     "anti_roll_bar_Nm_per_rad": ("anti-roll bar, per bogie", {"minimum": 0}),
     "yaw_damper_Ns_per_m": ("anti-yaw damper, per damper", {"minimum": 0}),
@@ -112,26 +113,27 @@ _FULL3D_NUM = {
     "poisson_ratio": ("Poisson's ratio of wheel and rail", {"minimum": 0, "exclusive_minimum": True,
                                                              "maximum": 0.5}),
     "shear_modulus_Pa": ("shear modulus of wheel and rail", _POS),
-    "kalker_c11": ("Kalker's coefficient c11", _POS),
-    "kalker_c22": ("Kalker's coefficient c22", _POS),
+    "kalker_c11": ("Kalker's coefficient c11", {**_POS, "maximum": 100.0}),
+    "kalker_c22": ("Kalker's coefficient c22", {**_POS, "maximum": 100.0}),
     "rail_inclination": ("rail inclination, tan of the rail cant (1:20 = 0.05)",
                          {"minimum": 0, "maximum": 0.2}),
 }
-_FULL3D_VEC = {
-    "carbody_inertia_kgm2": ("carbody moments of inertia: roll, pitch, yaw", 3),
-    "wheelset_inertia_kgm2": ("wheelset moments of inertia: roll, yaw", 2),
-    "bogie_inertia_kgm2": ("bogie frame moments of inertia: roll, pitch, yaw", 3),
-    "primary_k_N_per_m": ("primary stiffness per axlebox: x, y, z", 3),
-    "primary_c_Ns_per_m": ("primary damping per axlebox: x, y, z", 3),
-    "secondary_k_N_per_m": ("secondary stiffness per air spring: x, y, z", 3),
-    "secondary_c_Ns_per_m": ("secondary damping per air spring: x, y, z", 3),
+_FULL3D_VEC = {  # (doc, items, the plant's bounds of each item: input.cpp read_vehicle3d)
+    "carbody_inertia_kgm2": ("carbody moments of inertia: roll, pitch, yaw", 3, 1e-3, 1e9),
+    "wheelset_inertia_kgm2": ("wheelset moments of inertia: roll, yaw", 2, 1e-3, 1e7),
+    "bogie_inertia_kgm2": ("bogie frame moments of inertia: roll, pitch, yaw", 3, 1e-3, 1e8),
+    "primary_k_N_per_m": ("primary stiffness per axlebox: x, y, z", 3, 1.0, 1e12),
+    "primary_c_Ns_per_m": ("primary damping per axlebox: x, y, z", 3, 0.0, 1e9),
+    "secondary_k_N_per_m": ("secondary stiffness per air spring: x, y, z", 3, 1.0, 1e12),
+    "secondary_c_Ns_per_m": ("secondary damping per air spring: x, y, z", 3, 0.0, 1e9),
 }
 FULL3D = Field("map", "bodies, suspensions and contact constants of the full 3D model "
                "(vehicle3d_params.hpp); with `carbody_mass_kg`, `bogie_wheelbase_m`, "
                "`bogie_distance_m` above; required by `vehicle.model: full3d`", ABSENT, fields={
                    **{k: _f(doc, **kw) for k, (doc, kw) in _FULL3D_NUM.items()},
-                   **{k: Field("list", f"{doc} ({n} numbers)", item=_f("a value", minimum=0),
-                               min_items=n) for k, (doc, n) in _FULL3D_VEC.items()},
+                   **{k: Field("list", f"{doc} ({n} numbers)",
+                               item=_f("a value", minimum=lo, maximum=hi),
+                               min_items=n) for k, (doc, n, lo, hi) in _FULL3D_VEC.items()},
                })
 MIN_CURVE_RADIUS = _f("tightest horizontal curve the vehicle can run (checks "
                       "`track.horizontal`)", ABSENT, minimum=1.0)
@@ -182,7 +184,7 @@ def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
             v.problem("vehicle.model", "a vehicle with 4 wheelsets for full3d (Bo-Bo)",
                       f"{len(vehicle.get('wheelsets', []))} wheelsets")
         f3 = vehicle.get("full3d") or {}
-        for key, (_, n) in _FULL3D_VEC.items():
+        for key, (_, n, _lo, _hi) in _FULL3D_VEC.items():
             if key in f3 and len(f3[key]) != n:
                 v.problem(f"vehicle: full3d.{key}", f"a list of {n} numbers", describe(f3[key]))
         if "carbody_mass_kg" in vehicle and "wheelset_mass_kg" in f3 and not (
@@ -209,7 +211,8 @@ def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
             if radius is not None and abs(radius) < r_min:
                 v.problem(fpath(p, "radius_m"), f"a radius of at least {r_min:g} m (the "
                           f"vehicle's min_curve_radius_m)", describe(radius))
-            k = 0.0 if radius is None else 1.0 / radius
+            # (a zero radius is refused just above: min_curve_radius_m >= 1)
+            k = 0.0 if radius is None or radius == 0 else 1.0 / radius
             if kind == "clothoid" and prev_k * k < 0:
                 v.problem(fpath(p, "radius_m"), "no change of curve direction inside a clothoid "
                           "(split it at a straight end)", describe(radius))
