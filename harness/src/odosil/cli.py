@@ -1,12 +1,13 @@
 """The ``odosil`` command line.
 
 Exit status: 0 all passed, 1 a scored criterion failed (or a run did not finish),
-2 bad input or usage (one line per problem: ``FILE: KEY.PATH: expected ..., got ...``)
-or a bench that is not built; 128 + N when stopped by signal N: 130 SIGINT (Ctrl-C),
-143 SIGTERM, 129 SIGHUP. The three are handled alike: the command's child processes
-(plant, runner, warm workers and their runs) are killed and reaped and its staging
-folders removed before it exits; a campaign's or a search's store keeps every run that
-finished, for ``--resume``.
+2 bad input or usage (one line per problem: ``FILE: KEY.PATH: expected ..., got ...``),
+a bench that is not built, or outputs that cannot be written (a read-only file system, a
+parent that is a file, a full disk: one line naming the folder or file and why); 128 + N
+when stopped by signal N: 130 SIGINT (Ctrl-C), 143 SIGTERM, 129 SIGHUP. The three are
+handled alike: the command's child processes (plant, runner, warm workers and their runs)
+are killed and reaped and its staging folders removed before it exits; a campaign's or a
+search's store keeps every run that finished, for ``--resume``.
 """
 
 from __future__ import annotations
@@ -412,6 +413,10 @@ def _main(args: argparse.Namespace) -> int:
         name = signal.Signals(exc.signum).name
         print(f"odosil {args.command}: stopped by {name}", file=sys.stderr)
         return EXIT_SIGNAL_BASE + exc.signum
+    except OSError as exc:  # a file or folder that cannot be read or written: one line
+        from .errors import os_error_text
+        print(f"odosil {args.command}: {os_error_text(exc)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print(f"odosil {args.command}: interrupted", file=sys.stderr)
         return EXIT_SIGNAL_BASE + signal.SIGINT
