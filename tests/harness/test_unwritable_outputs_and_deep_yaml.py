@@ -141,9 +141,12 @@ def test_a_full_disk_is_exit_2_in_one_line_nothing_left(tmp_path, plant_and_runn
             continue
         assert rc == 2, (size, err)
         line = _one_line(err)
-        assert line.startswith(f"odosil run: {tmp_path}/mnt{i}/out: cannot write the outputs: "), \
-            (size, line)
-        assert "the file system is full" in line or "No space left on device" in line, line
+        # refused before the run for want of room (the stream estimate, issue #20 item 3),
+        # or, had the estimate fitted, at the write that found the disk full
+        room = line.startswith(f"{tmp_path}/mnt{i}/out: expected room for the run of ")
+        assert room or line.startswith(
+            f"odosil run: {tmp_path}/mnt{i}/out: cannot write the outputs: "), (size, line)
+        assert room or "the file system is full" in line or "No space left on device" in line, line
         assert left == [], (size, left)
         full += 1
     assert full >= 2, "the disk was never full: the sizes no longer fit the nominal run"

@@ -431,10 +431,14 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
     paths.binary(paths.PLANT)
     paths.binary(paths.FW_RUNNER)
     paths.lcmtypes_python_dir()
-    check_free_space(out, sc)
     from .scenario import max_stream_bytes
     clock = _PhaseClock(timings)
-    tmp = staging_dir(out)
+    tmp = staging_dir(out)  # first: a folder that cannot be written is said as such
+    try:
+        check_free_space(out, sc)
+    except InputErrors:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
     try:
         (tmp / "scenario.yaml").write_bytes(sc.file.read_bytes())
         write_json(tmp / "scenario.resolved.json", sc.resolved())
