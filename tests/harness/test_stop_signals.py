@@ -23,7 +23,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import BASE_SCENARIO
+import importlib.util
+
+# the shared valid scenario of tests/harness/conftest.py, loaded by path: "conftest" is
+# ambiguous when tests/e2e is collected in the same session
+_spec = importlib.util.spec_from_file_location("odosil_harness_conftest",
+                                               Path(__file__).with_name("conftest.py"))
+_conftest = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_conftest)
+BASE_SCENARIO = _conftest.BASE_SCENARIO
 
 DATA = Path(__file__).parent / "data"
 WAIT_S = 120.0
