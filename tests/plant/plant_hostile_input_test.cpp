@@ -34,11 +34,27 @@ struct Exit {
   std::string err;
 };
 
-/// Runs the binary on `input` under a 2 GB address-space limit and a 120 s timeout.
+#if defined(__SANITIZE_ADDRESS__)
+#define ODOSIL_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ODOSIL_TEST_ASAN 1
+#endif
+#endif
+
+/// Runs the binary on `input` under a 2 GB address-space limit and a 120 s timeout. Under
+/// AddressSanitizer (scripts/sanitize) the address-space limit is left out: ASan reserves
+/// terabytes of shadow memory at start and a limited address space kills it at once; its
+/// own allocator bounds and reports a runaway allocation instead.
 Exit run_binary(const std::string& input) {
   const std::string dir = ::testing::TempDir();
   const std::string err = dir + "hostile.err";
-  const std::string cmd = "ulimit -v 2000000; exec timeout -s KILL 120 " + std::string(ODOSIL_PLANT_EXE) +
+#ifdef ODOSIL_TEST_ASAN
+  const std::string limit;
+#else
+  const std::string limit = "ulimit -v 2000000; ";
+#endif
+  const std::string cmd = limit + "exec timeout -s KILL 120 " + std::string(ODOSIL_PLANT_EXE) +
                           " --input '" + input + "' --out /dev/null 2> '" + err + "'";
   const int status = std::system(cmd.c_str());
   Exit e;
