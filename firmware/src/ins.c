@@ -168,6 +168,8 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     s->k_radar = 0.0f;
     s->recover[0] = ODO_CFG_RECOVER_STEPS;
     s->recover[1] = ODO_CFG_RECOVER_STEPS;
+    s->locked[0] = false;
+    s->locked[1] = false;
     s->ref_s_um = 0;
     s->ref_pos_um = 0;
     s->have_ref = false;
@@ -536,11 +538,15 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
         const float nu = m->v_mps - pred;
         h[INS_V] = inv;
         h[ki] = -pred * inv;
-        if (s->recover[i] < ODO_CFG_RECOVER_STEPS)
+        if ((s->recover[i] < ODO_CFG_RECOVER_STEPS) && (((s->a_hold * s->v) > 0.0f) || s->locked[i]))
         {
-            /* a wheel that slipped or slid, or was still while the train was not taken to be
-               at rest (locked), is re-adopted only after ODO_CFG_RECOVER_STEPS cycles in a row
-               inside the gate: creep in low adhesion passes the gate now and then, and each
+            /* a wheel that slipped in traction, or was still while the train was not taken to
+               be at rest (locked), is re-adopted only after ODO_CFG_RECOVER_STEPS cycles in a
+               row inside the gate (not a wheel that slid under braking and rolls again: under
+               the WSP's cycling it was hardly ever in the gate 20 cycles in a row, and the INS,
+               dead-reckoning meanwhile, drifted until its acceleration gate refused every wheel
+               for good: degraded braking from 200 km/h, the speed ran to -204 m/s). Creep in
+               low adhesion passes the gate now and then, and each
                single pass taken would pull the distance and the wheel's scale; a locked wheel's
                first edge after a slide read 0.0007 m/s against a train at 0.23 m/s and, taken,
                closed the speed interval around 0 */
@@ -580,6 +586,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     else if (used)
     {
         s->recover[i] = ODO_CFG_RECOVER_STEPS;
+        s->locked[i] = false;
     }
     else
     {
@@ -1032,6 +1039,8 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             /* still wheels on a train not taken to be at rest: they may be locked */
             s->recover[0] = 0U;
             s->recover[1] = 0U;
+            s->locked[0] = true;
+            s->locked[1] = true;
         }
         else
         {

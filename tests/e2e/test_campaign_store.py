@@ -83,8 +83,13 @@ def test_sigkill_half_way_then_resume_gives_every_run_once_and_the_same_summary(
                       "--resume")
     _, err = resumed.communicate(timeout=300)
     assert resumed.returncode in (0, 1), err.decode()
-    # only the missing runs ran: the progress shows the stored ones as already done
-    assert f"{len(done_before) + 1}/6 runs" in err.decode()
+    # only the missing runs ran: the progress shows the stored ones as already done, and
+    # the ones the kill left complete in their folders but not yet in the store (recovered
+    # from the folders, issue #20 item 7: "lacked N completed run(s)")
+    import re
+    lacked = re.search(r"lacked (\d+) completed run", err.decode())
+    recovered = int(lacked.group(1)) if lacked else 0
+    assert f"{len(done_before) + recovered + 1}/6 runs" in err.decode()
 
     full = _odosil("campaign", str(camp), "--out", str(ref), "--workers", "2")
     _, err = full.communicate(timeout=300)
@@ -104,7 +109,7 @@ def test_sigkill_half_way_then_resume_gives_every_run_once_and_the_same_summary(
 def test_a_hanging_run_is_stopped_at_its_timeout_recorded_and_the_campaign_finishes(
         built, tmp_path):
     hang = yaml.safe_load(SHORT.read_text())
-    hang.update(name="hang", max_duration_s=100000)
+    hang.update(name="hang", max_duration_s=20000)  # streams estimated within the 16 GiB limit
     hang["track"]["length_m"] = 500000
     hang["driver"] = {"initial_speed_kmh": 160,
                       "phases": [{"mode": "cruise", "until": {"duration_s": 30000}}]}

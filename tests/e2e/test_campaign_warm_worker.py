@@ -46,7 +46,7 @@ def _groups_of(pid_prefix_cmd: str, under: Path | None = None) -> set[int]:
 
 def test_a_timed_out_run_loses_its_whole_group_and_the_worker_runs_the_next(built, tmp_path):
     hang = yaml.safe_load(SHORT.read_text())
-    hang.update(name="hang", max_duration_s=100000)
+    hang.update(name="hang", max_duration_s=20000)  # streams estimated within the 16 GiB limit
     hang["track"]["length_m"] = 500000
     hang["driver"] = {"initial_speed_kmh": 160,
                       "phases": [{"mode": "cruise", "until": {"time_s": 90000}}]}

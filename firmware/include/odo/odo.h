@@ -314,6 +314,7 @@ typedef struct
     float    k[ODO_TACHO_MAX]; /**< wheel scale errors: D_true = D_cfg * (1 + k) */
     float    k_radar;          /**< radar scale error: reading = v (1 + k_radar) */
     uint32_t recover[ODO_TACHO_MAX]; /**< consecutive cycles each wheel passed every check since it last failed one in traction (saturating) */
+    bool     locked[ODO_TACHO_MAX];  /**< each wheel was still while the train was not taken to be at rest, and is not used again yet */
     int64_t  ref_s_um;         /**< nominal distance at the last balise [um] */
     int64_t  ref_pos_um;       /**< position of the last balise [um] */
     bool     have_ref;         /**< a balise has been passed */
