@@ -98,6 +98,15 @@ def test_ins_git_stays_inside_the_ertms_envelopes_under_each_fault(run, request)
                        f"{r['distance']['max_envelope_ratio']:.3f}, age {r['age']['max_age_s']:.2f} s")
 
 
+def test_ins_git_speed_stays_inside_the_ertms_speed_envelope_under_each_fault(run, request):
+    # the estimate, not only its interval: with wheels refused for good on degraded braking
+    # (95b05dc's recovery rule under braking) it ran to -204 m/s, speed ratio 368
+    name, results, _ = run
+    _known(request, name, {"degraded-braking-200-imu-outage"})
+    r = results["ins_git"]["speed"]
+    assert r["pass"], f"{name}: speed ratio {r['max_envelope_ratio']:.3f}"
+
+
 def _ss(tr, a):
     return tr[f"{a}.sensor_status"].astype(np.int64)
 

@@ -457,8 +457,9 @@ def test_a_search_killed_mid_way_resumes_to_the_same_points_and_summary(built, t
     resumed = _odosil(*args, "--out", str(killed), "--resume")
     _, err = resumed.communicate(timeout=300)
     assert resumed.returncode in (0, 1), err.decode()
-    # only the missing runs ran
-    lines = err.decode().splitlines()
+    # only the missing runs ran (a run the kill left in its folder but not in the store is
+    # said first, "lacks N run(s)", and runs again: issue #20 item 7)
+    lines = [ln for ln in err.decode().splitlines() if ln.startswith("falsify: ")]
     assert lines[0].startswith(f"falsify: {len(before) + 1}/12 runs"), lines[:2]
     assert not any(ln.startswith("falsify: 1/12 runs") for ln in lines)
     assert _params(killed) == _params(ref)
