@@ -138,9 +138,21 @@ def udp_sockets(pid: int, port: int) -> list[tuple[int, int]]:
     return out
 
 
+def _default_signals() -> None:
+    """In the logger's child: SIGINT, SIGTERM and SIGHUP at their defaults and unblocked,
+    whatever in-process commands of this test session left in the pytest process (an
+    ignored or blocked disposition is inherited across exec, and SIGINT then never stops
+    the logger: it failed this way only in the full test run)."""
+    import signal
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, (signal.SIGINT, signal.SIGTERM, signal.SIGHUP))
+
+
 def start_logger(cmd: list[str], port: int) -> subprocess.Popen:
     """Starts a logger and returns once it listens on ``port`` (fails after 30 s)."""
-    lg = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    lg = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                          preexec_fn=_default_signals)
     deadline = time.monotonic() + 30.0
     while not udp_sockets(lg.pid, port):
         if lg.poll() is not None:
