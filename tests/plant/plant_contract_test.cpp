@@ -126,7 +126,7 @@ TEST(BadInput, UnknownKeyAndArrayItemPathsAreNamed) {
 TEST(BadInput, TheBinaryExitsWith2AndNamesTheFileAndKey) {
   nlohmann::json in = nominal_input();
   in["vehicle"]["davis"]["a_N"] = "x";
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = scratch_dir();
   const std::string path = dir + "plant_input.json";
   std::ofstream(path) << in.dump();
   const std::string cmd = std::string(ODOSIL_PLANT_EXE) + " --input " + path + " --out " + dir +

@@ -47,7 +47,7 @@ struct Exit {
 /// terabytes of shadow memory at start and a limited address space kills it at once; its
 /// own allocator bounds and reports a runaway allocation instead.
 Exit run_binary(const std::string& input) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = scratch_dir();
   const std::string err = dir + "hostile.err";
 #ifdef ODOSIL_TEST_ASAN
   const std::string limit;
@@ -68,7 +68,7 @@ Exit run_binary(const std::string& input) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = scratch_dir() + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -156,7 +156,7 @@ TEST(HostileInput, EveryParseFailureNamesThePlace) {
             0U)
       << error_of("{\n  \"seed\": 1,\n  x\n}");
   // a folder, a missing file
-  const Exit dir = run_binary(::testing::TempDir());
+  const Exit dir = run_binary(scratch_dir());
   ASSERT_TRUE(dir.exited);
   EXPECT_EQ(dir.code, 2) << dir.err;
   EXPECT_NE(dir.err.find("cannot be read: Is a directory"), std::string::npos) << dir.err;

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <lcm/eventlog.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,9 +35,21 @@ nlohmann::json frictionless_input() {
   return j;
 }
 
+std::string scratch_dir() {
+  // never destroyed: the exit handler that removes the folder runs after static destructors
+  static const std::string* const dir = [] {
+    auto* d = new std::string(::testing::TempDir() + "odosil_plant_tests." + std::to_string(::getpid()) + "/");
+    ::mkdir(d->c_str(), 0700);
+    // removed when the process ends: one folder per test case would pile up in TempDir()
+    std::atexit([] { std::filesystem::remove_all(*dir); });
+    return d;
+  }();
+  return *dir;
+}
+
 PlantRun run(const nlohmann::json& input, const std::string& name) {
   PlantRun r;
-  r.path = ::testing::TempDir() + "odosil_plant_" + name + ".lcm";
+  r.path = scratch_dir() + "odosil_plant_" + name + ".lcm";
   const PlantInput in = parse_plant_input_text(input.dump(), name + ".json");
   {
     EventStream out(r.path);

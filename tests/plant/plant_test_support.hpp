@@ -36,6 +36,11 @@ struct PlantRun {
   std::vector<odosil_lcm::can_frame_t> can;
 };
 
+/// A scratch folder of this test process, ending in '/': gtest's TempDir() plus the pid.
+/// ctest runs every test case as a process of its own, several at once (-j): files named
+/// the same in the shared TempDir() would be written by one case while another reads them.
+std::string scratch_dir();
+
 /// Runs the plant in-process on `input` and reads the whole stream back.
 PlantRun run(const nlohmann::json& input, const std::string& name);
 std::string read_file(const std::string& path);
