@@ -21,11 +21,13 @@ odo_status_t algo_check_step(bool ptrs_ok, const odo_params_t *p, uint32_t dt_us
     return rc;
 }
 
-void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m)
+void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m,
+                     float *slack_m)
 {
     uint32_t i;
     *all_still = true;
     *len_m = 0.0f;
+    *slack_m = 0.0f;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         st[i] = axle[i].status;
@@ -34,6 +36,10 @@ void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO
             *all_still = false;
         }
         *len_m = (axle[i].edge_length_m > *len_m) ? axle[i].edge_length_m : *len_m;
+        {
+            const float sl = axle[i].edge_length_m + (2.0f * axle[i].flank_m);
+            *slack_m = (sl > *slack_m) ? sl : *slack_m;
+        }
     }
 }
 

@@ -35,8 +35,8 @@ static inline int64_t algo_ceil_um(float d_m)
     leaves it below. Cannot fail. */
 float algo_sqrt_upper(float x);
 
-/** One edge [m] of the largest wheel the parameter block's diameter tolerance admits, for an edge
-    length len_m of the nominal wheel. Cannot fail. */
+/** A length len_m [m] of the nominal wheel's edges (one edge, or an edge and its flank errors)
+    on the largest wheel the parameter block's diameter tolerance admits. Cannot fail. */
 static inline float algo_largest_edge_m(float len_m, const odo_params_t *p)
 {
     return len_m * (1.0f + p->wheel_diameter_tolerance);
@@ -46,9 +46,11 @@ static inline float algo_largest_edge_m(float len_m, const odo_params_t *p)
     step or a tachometer count other than ODO_TACHO_MAX, otherwise ODO_OK. */
 odo_status_t algo_check_step(bool ptrs_ok, const odo_params_t *p, uint32_t dt_us);
 
-/** Copy each axle's status bits to st[], and tell whether every axle is at standstill and the
-    longest edge length [m]. Cannot fail (pointers are the caller's locals). */
-void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m);
+/** Copy each axle's status bits to st[], and tell whether every axle is at standstill, the
+    longest edge length [m] and the largest edge slack [m] (an edge and the flank errors at its
+    two ends, L + 2 flank_m). Cannot fail (pointers are the caller's locals). */
+void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO_MAX], bool *all_still, float *len_m,
+                     float *slack_m);
 
 /** Mode bits the axles' status bits imply: ODO_MODE_SLIP, ODO_MODE_SLIDE, and ODO_MODE_DEGRADED for
     a channel or capture fault. Cannot fail. */

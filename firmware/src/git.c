@@ -6,6 +6,13 @@
  * v = n*L/dt (dt between latched stamps, wrap-safe). When no edge comes, the speed is
  * bounded by period: the wheel moved less than L since the newest edge, so the mean speed
  * since then is below L/tau. Distance is counted from the signed edge position.
+ *
+ * An edge is not where the nominal disc puts it: tooth spacing, duty cycle and quadrature
+ * phase shift each edge by up to flank_m = flank_error * L (the parameter block's datasheet
+ * figure). Between two edges the wheel then turned n*L +- 2 flank_m, and two successive
+ * edges are at most gap_m = L + 2 flank_m apart: the speed bounds carry both (at one or two
+ * edges a cycle, a disc whose edges were off by 25-45 % of their spacing gave a period off
+ * by tens of per cent, outside bounds that had no term for it).
  */
 #include <stddef.h>
 #include "git.h"
@@ -34,8 +41,9 @@ static float git_absf(float x)
 
 /* Fastest current speed compatible with no edge for tau_us, the train's acceleration being
    at most a_max: if it had been moving at v, within the last tau it covered at least
-   v*t - a_max*t^2/2 for every t <= tau, which must stay below one edge length L. So
-   v < L/tau + a_max*tau/2 while tau < sqrt(2L/a_max), and v < sqrt(2*a_max*L) after. */
+   v*t - a_max*t^2/2 for every t <= tau, which must stay below the largest edge spacing
+   G = gap_m. So v < G/tau + a_max*tau/2 while tau < sqrt(2G/a_max), and v < sqrt(2*a_max*G)
+   after. */
 static float git_idle_bound(const git_state_t *g, uint32_t tau_us)
 {
     const float tau = (float)tau_us * 1.0e-6f;
@@ -47,7 +55,7 @@ static float git_idle_bound(const git_state_t *g, uint32_t tau_us)
     }
     else if ((a * tau) < bound)
     {
-        bound = (g->edge_length_m / tau) + (0.5f * a * tau);
+        bound = (g->gap_m / tau) + (0.5f * a * tau);
     }
     else
     {
@@ -58,8 +66,9 @@ static float git_idle_bound(const git_state_t *g, uint32_t tau_us)
 
 /* Fastest speed compatible with the first edges since power-up: n (signed) counted in this
    step, none in the steps before, tau_us since power-up (saturating), every step since then
-   counted (k_u = |n|). The edge spacing is taken at its largest, L' = L * GIT_LEN_MAX_FACTOR (the widest
-   wheel-diameter tolerance the parameter block admits). With |n| = k and |a| <= a_max:
+   counted (k_u = |n|). The edge spacing is taken at its largest, L' = gap_m * GIT_LEN_MAX_FACTOR (the
+   flank errors, and the widest wheel-diameter tolerance the parameter block admits). With |n| = k
+   and |a| <= a_max:
    (A) v <= a_max*tau: over the last v/a_max the speed kept its sign and the wheel covered at
        least v^2/(2 a_max); it was within one edge of its power-up place before this step and
        is within k + 1 edges of it now, so v^2/(2 a_max) < (k + 2) L';
@@ -71,7 +80,7 @@ static float git_idle_bound(const git_state_t *g, uint32_t tau_us)
 static float git_first_edge_bound(const git_state_t *g, uint32_t k_u, uint32_t tau_us, uint32_t dt_us)
 {
     const float a = ODO_CFG_ADHESION_ACCEL_MPS2;
-    const float len = g->edge_length_m * GIT_LEN_MAX_FACTOR;
+    const float len = g->gap_m * GIT_LEN_MAX_FACTOR;
     const float k = (float)k_u;
     const float tau = (float)tau_us * 1.0e-6f;
     const float a_dt = a * ((float)dt_us * 1.0e-6f);
@@ -105,8 +114,14 @@ odo_status_t git_init(git_state_t *g, const odo_tacho_params_t *p, const odo_hal
     {
         return ODO_E_PARAM_RANGE;
     }
+    if (!((p->flank_error >= 0.0f) && (p->flank_error <= 0.5f)))
+    {
+        return ODO_E_PARAM_RANGE;
+    }
     g->edge_length_m = len;
-    g->rest_bound_mps = algo_sqrt_upper(2.0f * ODO_CFG_ADHESION_ACCEL_MPS2 * len);
+    g->flank_m = p->flank_error * len;
+    g->gap_m = len + (2.0f * g->flank_m);
+    g->rest_bound_mps = algo_sqrt_upper(2.0f * ODO_CFG_ADHESION_ACCEL_MPS2 * g->gap_m);
     {
         const float len_nm = (len * 1.0e9f) + 0.5f;
         g->edge_length_nm = (uint32_t)len_nm;
@@ -123,9 +138,11 @@ odo_status_t git_init(git_state_t *g, const odo_tacho_params_t *p, const odo_hal
     g->newest_edge_us = now_us;
     g->have_ref = false;
     g->v_mps = 0.0f;
+    g->v_flank_mps = 0.0f;
     for (i = 0U; i < ODO_GIT_HIST; i++)
     {
         g->v_hist[i] = 0.0f;
+        g->vf_hist[i] = 0.0f;
         g->t_hist[i] = now_us;
     }
     g->hist_n = 0U;
@@ -164,9 +181,11 @@ static void git_push_hist(git_state_t *g, float v, uint32_t now_us)
     for (i = ODO_GIT_HIST - 1U; i > 0U; i--)
     {
         g->v_hist[i] = g->v_hist[i - 1U];
+        g->vf_hist[i] = g->vf_hist[i - 1U];
         g->t_hist[i] = g->t_hist[i - 1U];
     }
     g->v_hist[0] = v;
+    g->vf_hist[0] = g->v_flank_mps;
     g->t_hist[0] = now_us;
     if (g->hist_n < ODO_GIT_HIST)
     {
@@ -294,12 +313,15 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
             {
                 const float dt_s = (float)dt_e * 1.0e-6f;
                 const float v = ((float)g->window_edges * len) / dt_s;
-                /* each latched stamp is within 1 us of its edge; the mean over the window is
-                   the speed at some instant inside it, and the speed now differs from that by
-                   at most the adhesion bound times the time from the window's start to now */
+                /* each latched stamp is within 1 us of its edge, and each edge within flank_m
+                   of its nominal place; the mean over the window is the speed at some instant
+                   inside it, and the speed now differs from that by at most the adhesion
+                   bound times the time from the window's start to now */
                 const float span_s = dt_s + ((float)g->idle_us * 1.0e-6f);
-                const float q = (git_absf(v) * (2.0f / (float)dt_e)) + (ODO_CFG_ADHESION_ACCEL_MPS2 * span_s);
+                const float v_flank = (2.0f * g->flank_m) / dt_s;
+                const float q = ((git_absf(v) * (2.0f / (float)dt_e)) + v_flank) + (ODO_CFG_ADHESION_ACCEL_MPS2 * span_s);
                 g->v_mps = v;
+                g->v_flank_mps = v_flank;
                 g->measured = true;
                 m->v_lo_mps = v - q;
                 m->v_hi_mps = v + q;
@@ -338,6 +360,7 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
             g->ref_edge_us = newest;
             g->window_edges = 0;
             g->v_mps = 0.0f;
+            g->v_flank_mps = 0.0f;
             {
                 const float back = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
                 m->v_lo_mps = (one_way && (n > 0)) ? -back : -first;
@@ -372,6 +395,7 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
         {
             m->status |= ODO_SS_TACHO_STANDSTILL;
             g->v_mps = 0.0f;
+            g->v_flank_mps = 0.0f;
             g->have_ref = false;
             g->measured = true;
         }
@@ -386,7 +410,7 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
         {
             /* since the newest edge, which went the way of dir, the wheel may have turned
                back at up to a_max, but by less than it went on (no edge back): at most
-               a_max * tau and the rest bound sqrt(2 a_max L) */
+               a_max * tau and the rest bound sqrt(2 a_max G) */
             const float back_t = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
             const float back = (back_t < g->rest_bound_mps) ? back_t : g->rest_bound_mps;
             m->v_lo_mps = (g->dir < 0) ? -bound : -back;
@@ -413,6 +437,8 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
         git_push_hist(g, g->v_mps, now_us);
     }
     m->edge_length_m = len;
+    m->flank_m = g->flank_m;
+    m->v_flank_mps = g->v_flank_mps;
     m->v_hist_ext_mps = 0.0f;
     {
         uint32_t i;
@@ -426,12 +452,16 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
     }
     m->accel_valid = (g->hist_n > ODO_CFG_ACCEL_HIST_STEPS);
     m->a_mps2 = 0.0f;
+    m->a_flank_mps2 = 0.0f;
     if (m->accel_valid)
     {
         const uint32_t dt_h = g->t_hist[0] - g->t_hist[ODO_CFG_ACCEL_HIST_STEPS];
         if (dt_h > 0U)
         {
-            m->a_mps2 = (g->v_hist[0] - g->v_hist[ODO_CFG_ACCEL_HIST_STEPS]) / ((float)dt_h * 1.0e-6f);
+            const float dt_hs = (float)dt_h * 1.0e-6f;
+            m->a_mps2 = (g->v_hist[0] - g->v_hist[ODO_CFG_ACCEL_HIST_STEPS]) / dt_hs;
+            /* each of the two speeds is off by up to its flank share: so is their difference */
+            m->a_flank_mps2 = (g->vf_hist[0] + g->vf_hist[ODO_CFG_ACCEL_HIST_STEPS]) / dt_hs;
         }
         else
         {

@@ -479,6 +479,16 @@ static float ins_accel_var(const ins_state_t *s)
 }
 
 /* Wheel i: credible axle, gated update of z = v / (1 + k_i). */
+/* One sigma of a wheel's speed measurement: the wheel noise (fixed and relative) and half the
+   flank errors' share of its bounds (2 flank_m over the window, a bound: the difference of two
+   edge errors each within flank_m has a sigma below it for any distribution of them; without
+   it, a disc with edges 25-45 % of their spacing off was taken at 0.02 m/s at one or two edges
+   a cycle). */
+static float ins_wheel_sigma(const ins_params_t *q, const git_meas_t *m)
+{
+    return (q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps))) + (0.5f * m->v_flank_mps);
+}
+
 static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
 {
     const git_meas_t *m = &in->axle[i];
@@ -492,10 +502,11 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
        in motion), and it cannot judge a wheel: the speed gates still do. Without this every
        wheel was implausible, and the wheels that would have corrected the pitch were refused
        for good: from 216 km/h with a brake held, the INS acceleration ran from -0.8 to
-       +3.9 m/s^2 and its speed to 230 m/s. */
+       +3.9 m/s^2 and its speed to 230 m/s. The gate is widened by the flank errors' share of
+       the wheel acceleration (git.c). */
     if (cand && m->accel_valid && in->imu_ok &&
         (algo_absf(s->a) <= (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
-        (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
+        (algo_absf(m->a_mps2 - s->a) > (q->wheel_accel_gate_mps2 + m->a_flank_mps2)))
     {
         cand = false;
         *st |= ODO_SS_TACHO_ACCEL_IMPL;
@@ -503,7 +514,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     if (cand)
     {
         const float pred = s->v / (1.0f + s->k[i]);
-        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
+        const float sig = ins_wheel_sigma(q, m);
         const float nu = m->v_mps - pred;
         /* A sustained slide (braking) or slip (traction) at a constant ratio has the train's
            acceleration, and without an accelerometer no wheel acceleration check exists at
@@ -534,7 +545,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
         float h[INS_N] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
         const float inv = 1.0f / (1.0f + s->k[i]);
         const float pred = s->v * inv;
-        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
+        const float sig = ins_wheel_sigma(q, m);
         const float nu = m->v_mps - pred;
         h[INS_V] = inv;
         h[ki] = -pred * inv;
@@ -961,6 +972,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     uint32_t i;
     float dt;
     float len = 0.0f;
+    float slack = 0.0f;
     float sd_v;
     int64_t half_um;
     const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
@@ -970,7 +982,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         return rc;
     }
     dt = (float)in->dt_us * 1.0e-6f;
-    algo_scan_axles(in->axle, st, &all_still, &len);
+    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
     if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
     {
         ins_powerup(s, p, in, dt);
@@ -988,7 +1000,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
             const git_meas_t *m = &in->axle[k];
             const float hi = m->v_hi_mps - m->v_mps;
             const float lo = m->v_mps - m->v_lo_mps;
-            const float sq = s->prm.wheel_sigma_fixed_mps + (s->prm.wheel_sigma_rel * algo_absf(m->v_mps));
+            const float sq = ins_wheel_sigma(&s->prm, m);
             float sig = (hi > lo) ? hi : lo;
             sig = (sig > sq) ? sig : sq;
             const uint32_t kk = INS_K0 + k;
@@ -1126,7 +1138,8 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     }
     s->status = ((st[0] | (st[1] << 8U)) | ss);
 
-    /* + one edge since the newest one, of the largest wheel the diameter tolerance admits */
+    /* + one edge since the newest one and the flank errors of the count's two end edges, of the
+       largest wheel the diameter tolerance admits */
     {
         float var_s;
         float var_v;
@@ -1138,7 +1151,7 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         ins_scale_split(s, &sb, INS_V, &var_v, &det_v);
         half_um = ((algo_ceil_um((s->prm.interval_sigma * algo_sqrt_upper(var_s)) + det_s) + s->extra_um) +
                    s->creep_um) +
-                  algo_ceil_um(algo_largest_edge_m(len, p));
+                  algo_ceil_um(algo_largest_edge_m(slack, p));
         sd_v = ((s->prm.interval_sigma * algo_sqrt_upper(var_v)) + det_v) + s->creep_v_mps;
     }
     r->d_est_um = s->s_um;

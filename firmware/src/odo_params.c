@@ -49,6 +49,7 @@ uint32_t odo_params_crc32(const odo_params_t *params)
     {
         crc = odo_crc32_u32(crc, odo_float_bits(params->tacho[i].wheel_diameter_m));
         crc = odo_crc32_u32(crc, params->tacho[i].pulses_per_rev);
+        crc = odo_crc32_u32(crc, odo_float_bits(params->tacho[i].flank_error));
     }
     crc = odo_crc32_u32(crc, odo_float_bits(params->wheel_diameter_tolerance));
     crc = odo_crc32_u32(crc, params->imu.present);
@@ -88,6 +89,10 @@ odo_status_t odo_params_check(const odo_params_t *params)
             st = ODO_E_PARAM_RANGE;
         }
         if ((params->tacho[i].pulses_per_rev < 1U) || (params->tacho[i].pulses_per_rev > 1024U))
+        {
+            st = ODO_E_PARAM_RANGE;
+        }
+        if (!odo_in_range(params->tacho[i].flank_error, 0.0f, 0.5f))
         {
             st = ODO_E_PARAM_RANGE;
         }

@@ -105,7 +105,10 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
     }
     if (m->accel_valid)
     {
-        bool impl = (algo_absf(m->a_mps2) > ODO_CFG_ADHESION_ACCEL_MPS2);
+        /* a wheel acceleration from speeds with flank errors is uncertain by a_flank_mps2: only
+           beyond that is it a slip or a slide (a disc with edges 45 % of their spacing off
+           was taken as slipping and sliding from the first second on, at 1.3 m/s) */
+        bool impl = (algo_absf(m->a_mps2) > (ODO_CFG_ADHESION_ACCEL_MPS2 + m->a_flank_mps2));
         if (in->imu_ok)
         {
             /* before its offset is calibrated, the accelerometer still bounds the train's
@@ -114,7 +117,7 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
                on a train starting at 0.05 m/s^2 were taken as the speed, 0.1 m/s above it */
             const float a_imu = in->accel_x_mps2 - (s->offset_valid ? s->a_offset : 0.0f);
             const float unc = s->offset_valid ? s->offset_unc : ODO_CFG_ACC_OFFSET_MAX_MPS2;
-            if (algo_absf(m->a_mps2 - a_imu) > (ODO_CFG_IMU_GATE_MPS2 + unc))
+            if (algo_absf(m->a_mps2 - a_imu) > ((ODO_CFG_IMU_GATE_MPS2 + unc) + m->a_flank_mps2))
             {
                 impl = true;
             }
@@ -276,7 +279,8 @@ static void scmt_measured(scmt_state_t *s, const odo_params_t *p, const scmt_inp
     {
         /* source change: this step's counted edges may overlap what the previous source
            already integrated, and the window boundary is uncertain by one edge */
-        const int64_t sw = ((dd < 0) ? -dd : dd) + algo_ceil_um(algo_largest_edge_m(m->edge_length_m, p));
+        const int64_t sw = ((dd < 0) ? -dd : dd) +
+                           algo_ceil_um(algo_largest_edge_m(m->edge_length_m + (2.0f * m->flank_m), p));
         s->over_um += sw;
         s->under_um += sw;
     }
@@ -478,6 +482,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     uint32_t i;
     float dt;
     float len = 0.0f;
+    float slack = 0.0f;
     const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
                                             (in != NULL) ? in->dt_us : 0U);
     if (rc != ODO_OK)
@@ -485,7 +490,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
         return rc;
     }
     dt = (float)in->dt_us * 1.0e-6f;
-    algo_scan_axles(in->axle, st, &all_still, &len);
+    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
@@ -610,10 +615,11 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     s->status = (st[0] | (st[1] << 8U)) | (disagree ? ODO_SS_AXLES_DISAGREE : 0U);
 
     r->d_est_um = s->d_est_um;
-    /* the wheel may have moved up to one edge since its newest edge, either way: one edge of
-       the largest wheel the diameter tolerance admits */
-    r->d_min_um = s->d_est_um - s->over_um - algo_ceil_um(algo_largest_edge_m(len, p));
-    r->d_max_um = s->d_est_um + s->under_um + algo_ceil_um(algo_largest_edge_m(len, p));
+    /* the wheel may have moved up to one edge since its newest edge, either way, and the edges
+       at both ends of the count are each off by up to flank_m: one edge and two flank errors
+       of the largest wheel the diameter tolerance admits */
+    r->d_min_um = s->d_est_um - s->over_um - algo_ceil_um(algo_largest_edge_m(slack, p));
+    r->d_max_um = s->d_est_um + s->under_um + algo_ceil_um(algo_largest_edge_m(slack, p));
     r->v_est_mps = s->v_est;
     r->v_min_mps = scmt_minf(s->v_min, s->v_est);
     r->v_max_mps = scmt_maxf(s->v_max, s->v_est);

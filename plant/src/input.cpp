@@ -1046,13 +1046,15 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
   const json& ta = r.array(s, "sensors", "tachometers", 0, 16);
   for (std::size_t i = 0; i < ta.size(); ++i) {
     std::string p = "sensors.tachometers[" + std::to_string(i) + "]";
-    r.object(ta[i], p, {"wheelset", "pulses_per_rev", "tooth_error_sigma_rad"});
+    r.object(ta[i], p, {"wheelset", "pulses_per_rev", "tooth_error_sigma_rad", "tooth_error_max_rad"});
     TachometerParams tp;
     tp.wheelset = static_cast<int>(
         r.integer(ta[i], p, "wheelset", 0, static_cast<std::int64_t>(in.vehicle.wheelsets.size()) - 1));
     tp.pulses_per_rev = static_cast<int>(r.integer(ta[i], p, "pulses_per_rev", 1, 100000));
     if (ta[i].contains("tooth_error_sigma_rad"))
       tp.tooth_error_sigma_rad = r.number(ta[i], p, "tooth_error_sigma_rad", 0.0, 0.1);
+    if (ta[i].contains("tooth_error_max_rad"))
+      tp.tooth_error_max_rad = r.number(ta[i], p, "tooth_error_max_rad", 0.0, 0.1);
     in.tachometers.push_back(tp);
   }
   const json& im = r.sub(s, "sensors", "imu",

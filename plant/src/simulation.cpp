@@ -193,7 +193,8 @@ RunResult run_simulation(const PlantInput& in, EventStream& out, bool progress) 
   for (std::size_t i = 0; i < tachos.size(); ++i) {
     std::vector<SensorFault> tf;  // sensors tacho0, tacho1: tachometers[0], [1]
     if (i < 2) tf = faults_of(in.sensor_faults, i == 0 ? FS::kTacho0 : FS::kTacho1);
-    tachos[i].set_faults(in.tachometers[i].tooth_error_sigma_rad, tf, 0 /* position: state 0 */, seed_u);
+    tachos[i].set_faults(in.tachometers[i].tooth_error_sigma_rad, in.tachometers[i].tooth_error_max_rad, tf,
+                         0 /* position: state 0 */, seed_u);
   }
   const std::vector<SensorFault> imu_faults = faults_of(in.sensor_faults, FS::kImu);
   std::unique_ptr<Radar> radar;

@@ -22,7 +22,7 @@ Tachometer::Tachometer(int wheelset, int pulses_per_rev, int angle_state_index, 
   theta0_ = initial_phi_rad + offset_rad_;
 }
 
-void Tachometer::set_faults(double tooth_error_sigma_rad, std::vector<SensorFault> faults,
+void Tachometer::set_faults(double tooth_error_sigma_rad, double tooth_error_max_rad, std::vector<SensorFault> faults,
                             int position_state_index, std::uint64_t seed) {
   faults_ = std::move(faults);
   pos_index_ = position_state_index;
@@ -30,7 +30,7 @@ void Tachometer::set_faults(double tooth_error_sigma_rad, std::vector<SensorFaul
   faulted_ = tooth_error_sigma_rad > 0.0 || !faults_.empty();
   tooth_err_rad_.clear();
   if (tooth_error_sigma_rad > 0.0) {
-    const double lim = 0.45 * delta_rad_;
+    const double lim = (tooth_error_max_rad > 0.0) ? std::min(tooth_error_max_rad, 0.45 * delta_rad_) : 0.45 * delta_rad_;
     for (int k = 0; k < 4 * pulses_per_rev_; ++k)
       tooth_err_rad_.push_back(std::clamp(tooth_error_sigma_rad * prng_.normal(), -lim, lim));
     // The quarter the start angle lies in, with the shifted boundaries.

@@ -40,7 +40,7 @@ def test_the_counterexamples_of_issue_15_are_kept():
     assert {"ins-scale-absorbs-slip", "ins-worn-wheels-balises",
             "falsify-braking-start-in-motion-worn-wheels", "falsify-locked-wheels-slide-to-rest",
             "falsify-zupt-narrows-a-dead-reckoned-distance",
-            "falsify-late-balise-on-a-flooded-bus"} <= set(CASES), CASES
+            "falsify-late-balise-on-a-flooded-bus", "falsify-flank-error-low-speed-start"} <= set(CASES), CASES
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -45,6 +45,25 @@ void fake_wheel_move(wheel_t *w, uint32_t tacho, double s_m, uint32_t t_us)
     }
 }
 
+static double flanked_edge_m(const wheel_t *w, int64_t j, double flank_m)
+{
+    return ((double)j * w->edge_len_m) + (((j & 1) != 0) ? flank_m : -flank_m);
+}
+
+void fake_wheel_move_flanked(wheel_t *w, uint32_t tacho, double s_m, uint32_t t_us, double flank_m)
+{
+    while (s_m >= flanked_edge_m(w, w->k + 1, flank_m))
+    {
+        edge(tacho, ((w->k & 1) == 0) ? 0 : 1, t_us, 1);
+        w->k++;
+    }
+    while (s_m < flanked_edge_m(w, w->k, flank_m))
+    {
+        w->k--;
+        edge(tacho, ((w->k & 1) == 0) ? 0 : 1, t_us, 0);
+    }
+}
+
 void fake_default_params(odo_params_t *p, uint32_t imu_present)
 {
     memset(p, 0, sizeof(*p));

@@ -38,6 +38,12 @@ typedef struct
 /* Move wheel `w` of tachometer `tacho` to position s_m at time t_us (one call per us step). */
 void fake_wheel_move(wheel_t *w, uint32_t tacho, double s_m, uint32_t t_us);
 
+/* The same, with each edge j off its nominal place j * L_true by flank_m, alternately ahead
+   (j odd) and behind (j even): successive edges are L_true + 2 flank_m and L_true - 2 flank_m
+   apart, the worst a disc with edges within flank_m gives (tooth spacing, duty cycle,
+   quadrature phase). flank_m < L_true / 2; the wheel starts at 0 with k = 0. */
+void fake_wheel_move_flanked(wheel_t *w, uint32_t tacho, double s_m, uint32_t t_us, double flank_m);
+
 /* A valid parameter block: 0.92 m, 200 pulses, tolerance 1 %, cycle 10 ms. */
 void fake_default_params(odo_params_t *p, uint32_t imu_present);
 

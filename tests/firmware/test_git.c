@@ -13,7 +13,7 @@
 
 #define L_092_200 0.0036128315516282622 /* pi * 0.92 / (4 * 200) [m], by hand */
 
-static const odo_tacho_params_t tp = {0.92f, 200U};
+static const odo_tacho_params_t tp = {0.92f, 200U, 0.0f};
 
 /* Drive axle 0 at s(t) = s0 + v*t (or stopped after t_stop) for n cycles of 10 ms from t0. */
 typedef struct
@@ -93,6 +93,53 @@ static void test_git_distance_counts_edges(void **s)
     /* 10 m travelled: floor(10 / L) edges of L each */
     const double edges = floor(10.0 / L_092_200);
     assert_float_equal((double)sum, edges * L_092_200 * 1e6, 2.0);
+}
+
+/* Requirement (issue #15, counterexample falsify-flank-error-low-speed-start): the speed
+   bounds hold the true speed in every cycle when each edge is off its nominal place by up to
+   the configured flank_error of the edge spacing, at one to four edges a 5 ms cycle, from a
+   start in motion. The same edges with flank_error 0 configured leave the truth outside: the
+   bounds of the old code had no term for it (a period off by up to 2 x 0.45 edges). */
+static uint32_t flanked_misses(float flank_error, double v)
+{
+    const odo_tacho_params_t tf = {0.92f, 200U, flank_error};
+    const double flank_m = 0.45 * L_092_200;
+    git_state_t g;
+    git_meas_t m;
+    wheel_t w = {L_092_200, 0};
+    uint32_t t = 0U;
+    uint32_t misses = 0U;
+    double pos = 0.0;
+    fake_reset();
+    assert_int_equal(git_init(&g, &tf, &fake.cap[0], t), ODO_OK);
+    for (int k = 0; k < 400; k++)
+    {
+        for (int i = 0; i < 5000; i++)
+        {
+            t++;
+            pos += v * 1e-6;
+            fake_wheel_move_flanked(&w, 0U, pos, t, flank_m);
+        }
+        assert_int_equal(git_update(&g, &fake.cap[0], t, 5000U, &m), ODO_OK);
+        if (!((m.v_lo_mps <= (float)v) && (m.v_hi_mps >= (float)v)))
+        {
+            misses++;
+        }
+    }
+    return misses;
+}
+
+static void test_git_speed_bounds_hold_edges_off_by_the_configured_flank_error(void **s)
+{
+    static const double speeds[] = {0.5, 1.277, 3.0, 12.0};
+    uint32_t old_misses = 0U;
+    (void)s;
+    for (unsigned i = 0U; i < sizeof(speeds) / sizeof(speeds[0]); i++)
+    {
+        assert_int_equal(flanked_misses(0.45f, speeds[i]), 0U);
+        old_misses += flanked_misses(0.0f, speeds[i]);
+    }
+    assert_true(old_misses > 100U);
 }
 
 static void test_git_period_bound_at_low_speed_then_standstill(void **s)
@@ -400,7 +447,7 @@ static void test_git_null_arguments_rejected(void **s)
     git_state_t g;
     git_meas_t m;
     odo_hal_capture_t cap = {{0, 0}, {0, 0}, {0, 0}, 0};
-    odo_tacho_params_t bad = {0.92f, 0U};
+    odo_tacho_params_t bad = {0.92f, 0U, 0.0f};
     (void)s;
     assert_int_equal(git_init(NULL, &tp, &cap, 0U), ODO_E_NULL);
     assert_int_equal(git_init(&g, &bad, &cap, 0U), ODO_E_PARAM_RANGE);
@@ -444,6 +491,7 @@ int main(void)
         cmocka_unit_test(test_git_edge_length_is_pi_d_over_4n),
         cmocka_unit_test(test_git_speed_from_edge_times_at_constant_speed),
         cmocka_unit_test(test_git_distance_counts_edges),
+        cmocka_unit_test(test_git_speed_bounds_hold_edges_off_by_the_configured_flank_error),
         cmocka_unit_test(test_git_period_bound_at_low_speed_then_standstill),
         cmocka_unit_test(test_git_direction_towards_b_from_quadrature_counter),
         cmocka_unit_test(test_timer_wrap_keeps_speed_continuous),

@@ -13,7 +13,7 @@
 #include "odo_config.h"
 #include "fake_hal.h"
 
-static const odo_tacho_params_t tp = {0.92f, 200U}; /* L = pi*0.92/800 = 3.613 mm */
+static const odo_tacho_params_t tp = {0.92f, 200U, 0.0f}; /* L = pi*0.92/800 = 3.613 mm */
 
 /* A wheel at v (signed) for one 10 ms step: edges split over both channels, stamps inside the step. */
 static void wheel_step(odo_hal_capture_t *c, uint32_t now, uint32_t edges, int dir)

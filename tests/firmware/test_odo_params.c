@@ -15,8 +15,9 @@ static void test_params_crc32_matches_ieee_crc_of_little_endian_fields(void **s)
     odo_params_t p;
     (void)s;
     fake_default_params(&p, 1U);
-    /* zlib.crc32 of the little-endian serialisation, computed outside the firmware */
-    assert_int_equal(odo_params_crc32(&p), 0xb7bfaff0U);
+    /* zlib.crc32 of the little-endian serialisation, computed outside the firmware:
+       struct.pack('<II', 10000, 2) + struct.pack('<fIf', 0.92, 200, 0.0) * 2 + struct.pack('<fI', 0.01, 1) */
+    assert_int_equal(odo_params_crc32(&p), 0x99150db8U);
 }
 
 static void test_params_valid_block_accepted(void **s)
@@ -42,6 +43,25 @@ static void test_params_nan_diameter_rejected(void **s)
     (void)s;
     fake_default_params(&p, 1U);
     p.tacho[0].wheel_diameter_m = NAN;
+    reseal(&p);
+    assert_int_equal(odo_params_check(&p), ODO_E_PARAM_RANGE);
+}
+
+static void test_params_flank_error_is_a_fraction_of_the_edge_spacing_in_0_to_0_5(void **s)
+{
+    odo_params_t p;
+    (void)s;
+    fake_default_params(&p, 1U);
+    p.tacho[1].flank_error = 0.5f; /* an edge half-way to its neighbour: still an edge */
+    reseal(&p);
+    assert_int_equal(odo_params_check(&p), ODO_OK);
+    p.tacho[1].flank_error = 0.51f;
+    reseal(&p);
+    assert_int_equal(odo_params_check(&p), ODO_E_PARAM_RANGE);
+    p.tacho[1].flank_error = -0.01f;
+    reseal(&p);
+    assert_int_equal(odo_params_check(&p), ODO_E_PARAM_RANGE);
+    p.tacho[1].flank_error = NAN;
     reseal(&p);
     assert_int_equal(odo_params_check(&p), ODO_E_PARAM_RANGE);
 }
@@ -89,6 +109,7 @@ int main(void)
         cmocka_unit_test(test_params_valid_block_accepted),
         cmocka_unit_test(test_params_crc_mismatch_rejected),
         cmocka_unit_test(test_params_nan_diameter_rejected),
+        cmocka_unit_test(test_params_flank_error_is_a_fraction_of_the_edge_spacing_in_0_to_0_5),
         cmocka_unit_test(test_params_infinite_tolerance_rejected),
         cmocka_unit_test(test_params_out_of_range_fields_rejected),
         cmocka_unit_test(test_params_null_rejected),

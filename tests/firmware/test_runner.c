@@ -230,6 +230,10 @@ static void test_runner_params_bad_value_exits_2(void **s)
     expect_params_error("cycle_us=10000\nwheel_diameter_tolerance=nan\n", needle);
     snprintf(needle, sizeof(needle), "%s:1: key 'cycle_us'", path("bad.txt"));
     expect_params_error("cycle_us=10ms\n", needle);
+    /* the flank error is a fraction of the edge spacing: an edge at most half-way to its neighbour */
+    snprintf(needle, sizeof(needle), "%s:2: key 'tacho.1.flank_error': bad value '0.6', expected a number in [0, 0.5]",
+             path("bad.txt"));
+    expect_params_error("cycle_us=10000\ntacho.1.flank_error=0.6\n", needle);
 }
 
 static void test_runner_params_missing_key_exits_2(void **s)

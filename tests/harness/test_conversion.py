@@ -4,8 +4,11 @@ resolves presets and units and writes exactly the documented files."""
 from __future__ import annotations
 
 import json
-
 from pathlib import Path
+
+import pytest
+
+from odosil.errors import InputErrors
 from odosil.scenario import firmware_params, load_scenario, plant_input, plant_input_json
 
 DATA = Path(__file__).parent / "data"
@@ -40,6 +43,40 @@ def test_firmware_diameters_default_to_the_true_ones(base_scenario, write_scenar
     assert "tacho.0.wheel_diameter_m=0.92" in lines
     assert "tacho.1.wheel_diameter_m=0.86" in lines
     assert "cycle_us=10000" in lines and "wheel_diameter_tolerance=0.01" in lines
+
+
+def _flanks(text: str) -> list[float]:
+    return [float(line.split("=", 1)[1]) for line in text.splitlines() if ".flank_error=" in line]
+
+
+def test_flank_error_defaults_to_the_tachometers_own_bound_over_the_edge_spacing(
+        base_scenario, write_scenario):
+    """docs/scenario-reference.md: firmware.tacho_flank_error defaults to each tachometer's
+    tooth_error_max_rad (3 sigma when absent) over its edge spacing 2 pi / (4 N), clipped at
+    the plant's 0.45; 0 for an ideal disc. The plant is given the same bound."""
+    tachos = base_scenario["sensors"]["tachometers"]
+    for t in tachos:
+        t["pulses_per_rev"] = 200
+    assert _flanks(firmware_params(load_scenario(write_scenario(base_scenario)))) == [0.0, 0.0]
+    tachos[0]["tooth_error_sigma_rad"] = 0.0005          # 3 sigma = 0.0015 rad
+    tachos[1]["tooth_error_sigma_rad"] = 0.0005
+    tachos[1]["tooth_error_max_rad"] = 0.02               # beyond the clip
+    sc = load_scenario(write_scenario(base_scenario))
+    spacing = 2.0 * 3.141592653589793 / 800.0             # 0.007854 rad
+    assert _flanks(firmware_params(sc)) == pytest.approx([0.0015 / spacing, 0.45], rel=1e-12)
+    assert _flanks(firmware_params(sc))[0] == pytest.approx(0.19099, abs=1e-5)
+    plant = plant_input(sc)["sensors"]["tachometers"]
+    assert [t["tooth_error_max_rad"] for t in plant] == pytest.approx([0.0015, 0.02])
+    base_scenario["firmware"]["tacho_flank_error"] = [0.1, 0.2]   # configured otherwise
+    assert _flanks(firmware_params(load_scenario(write_scenario(base_scenario)))) == [0.1, 0.2]
+    base_scenario["firmware"]["tacho_flank_error"] = [0.1]
+    with pytest.raises(InputErrors) as e:
+        load_scenario(write_scenario(base_scenario))
+    assert "firmware.tacho_flank_error" in str(e.value) and "a list of 2" in str(e.value)
+    base_scenario["firmware"]["tacho_flank_error"] = 0.6
+    with pytest.raises(InputErrors) as e:
+        load_scenario(write_scenario(base_scenario))
+    assert "firmware.tacho_flank_error" in str(e.value)
 
 
 def test_plant_input_of_the_defaults(base_scenario, write_scenario):

@@ -93,6 +93,26 @@ TEST(TachoFaults, DeadSensorByPositionDropsBothLinesThenIsSilent) {
   }
 }
 
+TEST(TachoFaults, ToothSpacingErrorStaysWithinItsStatedBound) {
+  // sigma 0.2 Delta bounded at 0.1 Delta: every edge within 0.1 Delta / omega of its nominal
+  // instant, and the bound reached (about 62 % of 800 flanks lie beyond 0.5 sigma)
+  const double delta = M_PI / (2.0 * kN), sigma = 0.2 * delta, max = 0.1 * delta, omega = kV / kR;
+  nlohmann::json in = constant_speed(nlohmann::json::array());
+  in["sensors"]["tachometers"][0]["tooth_error_sigma_rad"] = sigma;
+  in["sensors"]["tachometers"][0]["tooth_error_max_rad"] = max;
+  const PlantRun r = run(in, "tf_jitter_bounded");
+  ASSERT_EQ(r.result.exit_code, 0) << r.result.message;
+  const std::vector<Edge> e = edges_of(r, 0);
+  ASSERT_GT(e.size(), 800U);
+  double worst = 0.0;
+  for (std::size_t j = 1; j <= e.size(); ++j) {
+    const double nominal_ns = (static_cast<double>(j) * delta - 0.5 * delta) / omega * 1e9;
+    worst = std::max(worst, std::fabs((static_cast<double>(e[j - 1].t_ns) - nominal_ns) * 1e-9));
+  }
+  EXPECT_LE(worst, max / omega + 2e-9);  // + the nanosecond stamps
+  EXPECT_GE(worst, 0.99 * max / omega);
+}
+
 TEST(TachoFaults, ToothSpacingErrorGivesEdgeTimeDeviationsOfSigmaOverOmega) {
   const double delta = M_PI / (2.0 * kN), sigma = 0.2 * delta, omega = kV / kR;
   nlohmann::json in = constant_speed(nlohmann::json::array());

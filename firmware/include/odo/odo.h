@@ -118,6 +118,10 @@ typedef struct
 {
     float    wheel_diameter_m; /**< nominal wheel diameter [m], range [0.3, 1.5] */
     uint32_t pulses_per_rev;   /**< pulses per revolution per channel, range [1, 1024] */
+    float    flank_error;      /**< bound on any edge's position error (tooth spacing, duty cycle,
+                                    quadrature phase) as a fraction of the edge spacing
+                                    pi*D/(4*N): the pulse generator's datasheet figure;
+                                    0 for an ideal disc, range [0, 0.5] */
 } odo_tacho_params_t;
 
 /** IMU parameters. */
@@ -176,7 +180,9 @@ typedef struct
 {
     uint32_t edge_length_nm;    /**< pi*D/(4*N) [nm] */
     float    edge_length_m;     /**< same [m] */
-    float    rest_bound_mps;    /**< sqrt(2*a_max*L): fastest speed reachable without an edge [m/s] */
+    float    flank_m;           /**< bound on an edge's position error [m]: flank_error * L */
+    float    gap_m;             /**< largest spacing of two successive edges [m]: L + 2 flank_m */
+    float    rest_bound_mps;    /**< sqrt(2*a_max*gap): fastest speed reachable without an edge [m/s] */
     uint32_t prev_count[2];     /**< edge counters at the previous step */
     uint32_t prev_quad;         /**< quadrature counter at the previous step */
     uint32_t ref_edge_us;       /**< stamp of the newest edge at the last speed measurement */
@@ -189,7 +195,9 @@ typedef struct
     uint32_t newest_edge_us;    /**< stamp of the newest edge seen */
     bool     have_ref;          /**< a reference edge exists */
     float    v_mps;             /**< last measured speed [m/s], signed */
+    float    v_flank_mps;       /**< the flank errors' share of that measurement's bounds [m/s] */
     float    v_hist[ODO_GIT_HIST]; /**< speed at the last steps, newest at index 0 */
+    float    vf_hist[ODO_GIT_HIST]; /**< the flank share of each v_hist entry [m/s] */
     uint32_t hist_n;            /**< valid entries of v_hist */
     uint32_t single_a;          /**< consecutive steps with only channel A counting */
     uint32_t single_b;          /**< consecutive steps with only channel B counting */
@@ -205,6 +213,8 @@ typedef struct
     float    v_lo_mps;    /**< lower bound of the wheel speed (quantisation) [m/s] */
     float    v_hi_mps;    /**< upper bound of the wheel speed (quantisation) [m/s] */
     float    a_mps2;      /**< wheel acceleration over the history [m/s^2] */
+    float    a_flank_mps2; /**< the flank errors' share of its uncertainty [m/s^2]: the two
+                                speeds' flank shares over the history's span */
     int64_t  d_step_um;   /**< signed wheel distance counted this step [um] */
     uint32_t age_us;      /**< time since the newest edge [us] */
     uint32_t status;      /**< ODO_SS_TACHO_* bits (unshifted) */
@@ -212,6 +222,9 @@ typedef struct
     bool     accel_valid; /**< a_mps2 is computed from a full history */
     float    v_hist_ext_mps; /**< history speed of largest magnitude (signed) [m/s] */
     float    edge_length_m;  /**< edge length [m] */
+    float    flank_m;        /**< bound on an edge's position error [m] (git_state_t.flank_m) */
+    float    v_flank_mps;    /**< the share of the flank errors in the speed bounds [m/s]: 2 flank_m
+                                  over the measurement's window (0 when no speed was measured) */
     int8_t   dir;         /**< +1, -1, 0 */
     bool     measured;    /**< false until the first speed measurement (or standstill) after power-up */
 } git_meas_t;

@@ -7,11 +7,13 @@
 #include <string.h>
 #include "odo_sil_port.h"
 
-enum { K_CYCLE, K_COUNT, K_D0, K_N0, K_D1, K_N1, K_TOL, K_IMU, K_TSTART, K_NKEYS };
+/* the keys before K_TSTART are required; port.timer_start_us and the flank errors (0: an ideal
+   disc) may be left out */
+enum { K_CYCLE, K_COUNT, K_D0, K_N0, K_D1, K_N1, K_TOL, K_IMU, K_TSTART, K_F0, K_F1, K_NKEYS };
 static const char *const key_names[K_NKEYS] = {
     "cycle_us", "tacho_count", "tacho.0.wheel_diameter_m", "tacho.0.pulses_per_rev",
     "tacho.1.wheel_diameter_m", "tacho.1.pulses_per_rev", "wheel_diameter_tolerance",
-    "imu.present", "port.timer_start_us"};
+    "imu.present", "port.timer_start_us", "tacho.0.flank_error", "tacho.1.flank_error"};
 
 static char *trim(char *s)
 {
@@ -109,6 +111,8 @@ int odo_sil_params_load(const char *path, odo_params_t *p, uint32_t *timer_start
         case K_N1: bad = parse_u32(val, 1U, 1024U, &p->tacho[1].pulses_per_rev); break;
         case K_TOL: bad = parse_f(val, 0.0, 0.2, &p->wheel_diameter_tolerance); break;
         case K_IMU: bad = parse_u32(val, 0U, 1U, &p->imu.present); break;
+        case K_F0: bad = parse_f(val, 0.0, 0.5, &p->tacho[0].flank_error); break;
+        case K_F1: bad = parse_f(val, 0.0, 0.5, &p->tacho[1].flank_error); break;
         default: bad = parse_u32(val, 0U, 0xFFFFFFFFU, timer_start_us); break;
         }
         if (bad)
@@ -116,7 +120,8 @@ int odo_sil_params_load(const char *path, odo_params_t *p, uint32_t *timer_start
             static const char *const expect[K_NKEYS] = {
                 "an integer in [1000, 100000]", "2 (SCMT needs two tachometers)",
                 "a number in [0.3, 1.5]", "an integer in [1, 1024]", "a number in [0.3, 1.5]",
-                "an integer in [1, 1024]", "a number in [0, 0.2]", "0 or 1", "an integer in [0, 4294967295]"};
+                "an integer in [1, 1024]", "a number in [0, 0.2]", "0 or 1", "an integer in [0, 4294967295]",
+                "a number in [0, 0.5]", "a number in [0, 0.5]"};
             snprintf(err, errlen, "%s:%d: key '%s': bad value '%s', expected %s", path, lineno, key, val, expect[k]);
             fclose(f);
             return -1;

@@ -164,6 +164,11 @@ MAPPING = Field("map", "a replay mapping file", fields={
                                 "pulses_per_rev": Field("int", "pulses per revolution per "
                                                         "channel", 200, minimum=1,
                                                         maximum=1024),
+                                "flank_error": _f("bound on an edge's position error, a "
+                                                  "fraction of the edge spacing (the pulse "
+                                                  "generator's datasheet figure; 0: an "
+                                                  "ideal disc)", 0.0, minimum=0,
+                                                  maximum=0.5),
                             }), unique=False),
         "direction": Field("str", "travel direction of an unsigned reference speed",
                            "a", choices=("a", "b")),
@@ -244,6 +249,7 @@ def firmware_params(m: Mapping) -> str:
     for i, w in enumerate(wheels):
         lines.append(f"tacho.{i}.wheel_diameter_m={w['wheel_diameter_m']!r}")
         lines.append(f"tacho.{i}.pulses_per_rev={w['pulses_per_rev']}")
+        lines.append(f"tacho.{i}.flank_error={w['flank_error']!r}")
     lines.append(f"wheel_diameter_tolerance={fw['wheel_diameter_tolerance']!r}")
     lines.append(f"imu.present={1 if fw['imu_present'] else 0}")
     lines.append(f"port.timer_start_us={fw['timer_start_us']}")

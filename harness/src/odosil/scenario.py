@@ -16,6 +16,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -225,6 +226,10 @@ TACHO = Field("map", "one tachometer (GIT)", REQUIRED, fields={
     "tooth_error_sigma_rad": Field("float", "tooth-spacing error of the pulse disc, 1 sigma "
                                    "per flank, drawn per run (absent: none)", ABSENT, minimum=0,
                                    maximum=0.1),
+    "tooth_error_max_rad": Field("float", "bound on each flank's error, the pulse generator's "
+                                 "datasheet figure (absent: 3 x tooth_error_sigma_rad); the "
+                                 "plant also keeps every flank within 0.45 of the edge spacing",
+                                 ABSENT, minimum=0, exclusive_minimum=True, maximum=0.1),
 })
 
 SCENARIO = Field("map", "a scenario", REQUIRED, fields={
@@ -348,6 +353,12 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
                                   minimum=0.3, maximum=1.5),
         "wheel_diameter_tolerance": _f("relative uncertainty of the configured diameters "
                                        "(0.01 = 1 %)", 0.01, minimum=0, maximum=0.2),
+        "tacho_flank_error": Field("number_or_list", "bound on an edge's position error the "
+                                   "firmware is configured with, a fraction of the edge "
+                                   "spacing, one for all tachometers or one per tachometer "
+                                   "(default: each tachometer's own bound, tooth_error_max_rad "
+                                   "over the edge spacing; 0 without tooth error)", ABSENT,
+                                   minimum=0, maximum=0.5),
         "imu_present": Field("bool", "the firmware is told an IMU is fitted", True),
         "timer_start_us": Field("int", "HAL microsecond timer at t = 0 (test wrap-around "
                                 "with values near 4294967295)", 0, minimum=0,
@@ -924,11 +935,12 @@ def _check_semantics(v: Validator, d: dict, vehicle: dict) -> None:
     if abs(cycle_us - round(cycle_us)) > 1e-9 * max(1.0, cycle_us):
         v.problem("firmware.cycle_ms", "a whole number of microseconds",
                   describe(fw["cycle_ms"]))
-    diam = fw.get("wheel_diameter_m")
-    if isinstance(diam, list) and len(diam) != len(tachos):
-        v.problem("firmware.wheel_diameter_m",
-                  f"one number or a list of {len(tachos)} (one per tachometer)",
-                  describe(diam))
+    for key in ("wheel_diameter_m", "tacho_flank_error"):
+        val = fw.get(key)
+        if isinstance(val, list) and len(val) != len(tachos):
+            v.problem(f"firmware.{key}",
+                      f"one number or a list of {len(tachos)} (one per tachometer)",
+                      describe(val))
 
 
 # ---- conversion ---------------------------------------------------------------------
@@ -988,7 +1000,7 @@ def plant_input(sc: Scenario) -> dict:
             "phases": phases,
         },
         "sensors": {
-            "tachometers": [dict(t) for t in d["sensors"]["tachometers"]],
+            "tachometers": [plant_tachometer(t) for t in d["sensors"]["tachometers"]],
             "imu": dict(imu),
             "can": {"bitrate_bps": d["sensors"]["can"]["bitrate_bps"],
                     # only when there are faults: fault-free plant inputs stay as they were
@@ -1016,6 +1028,44 @@ def configured_diameters(sc: Scenario) -> list[float]:
     return [diam] * len(tachos)
 
 
+# The plant keeps every tooth flank within this fraction of the edge spacing, whatever its
+# sigma and bound (plant/include/odosil/plant/tachometer.hpp: the edges keep their order).
+PLANT_FLANK_CLIP = 0.45
+
+
+def tooth_error_max_rad(tacho: dict) -> float:
+    """Bound on each tooth flank's error [rad] of a scenario tachometer (0: an ideal disc)."""
+    sigma = tacho.get("tooth_error_sigma_rad", 0.0)
+    if not sigma > 0.0:
+        return 0.0
+    return tacho.get("tooth_error_max_rad", 3.0 * sigma)
+
+
+def plant_tachometer(tacho: dict) -> dict:
+    """A scenario tachometer as the plant takes it: the flank bound written out."""
+    out = dict(tacho)
+    out.pop("tooth_error_max_rad", None)
+    if tooth_error_max_rad(tacho) > 0.0:
+        out["tooth_error_max_rad"] = tooth_error_max_rad(tacho)
+    return out
+
+
+def configured_flank_errors(sc: Scenario) -> list[float]:
+    """Flank-error bound the firmware is given for each tachometer, a fraction of the edge
+    spacing 2 pi / (4 N): firmware.tacho_flank_error, else the tachometer's own bound."""
+    given = sc.data["firmware"].get("tacho_flank_error")
+    tachos = sc.data["sensors"]["tachometers"]
+    if isinstance(given, list):
+        return list(given)
+    if given is not None:
+        return [given] * len(tachos)
+    out = []
+    for t in tachos:
+        spacing = 2.0 * math.pi / (4.0 * t["pulses_per_rev"])
+        out.append(min(tooth_error_max_rad(t) / spacing, PLANT_FLANK_CLIP))
+    return out
+
+
 def firmware_params(sc: Scenario) -> str:
     """The firmware parameter file (SIL) of docs/interfaces.md."""
     fw = sc.data["firmware"]
@@ -1027,9 +1077,11 @@ def firmware_params(sc: Scenario) -> str:
     lines = [f"# firmware parameters of scenario {sc.name} (written by odosil {_version()})",
              f"cycle_us={sc.cycle_ns // 1000}",
              f"tacho_count={len(tachos)}"]
-    for i, (t, diam) in enumerate(zip(tachos, configured_diameters(sc))):
+    for i, (t, diam, flank) in enumerate(zip(tachos, configured_diameters(sc),
+                                             configured_flank_errors(sc))):
         lines.append(f"tacho.{i}.wheel_diameter_m={diam!r}")
         lines.append(f"tacho.{i}.pulses_per_rev={t['pulses_per_rev']}")
+        lines.append(f"tacho.{i}.flank_error={flank!r}")
     lines.append(f"wheel_diameter_tolerance={fw['wheel_diameter_tolerance']!r}")
     lines.append(f"imu.present={1 if fw['imu_present'] else 0}")
     lines.append(f"port.timer_start_us={fw['timer_start_us']}")
@@ -1120,7 +1172,8 @@ def reference_markdown() -> str:
         "- `vehicle.model: full3d`: the vehicle file has `full3d`, `carbody_mass_kg`,",
         "  `bogie_wheelbase_m`, `bogie_distance_m` and 4 wheelsets.",
         "- `firmware.cycle_ms`: a whole number of microseconds.",
-        "- `firmware.wheel_diameter_m`: one number, or one per tachometer.",
+        "- `firmware.wheel_diameter_m`, `firmware.tacho_flank_error`: one number, or one per",
+        "  tachometer.",
         "",
         "## Limits",
         "",

@@ -153,7 +153,8 @@ def candidates(sc: dict) -> Iterator[tuple[str, dict]]:
     if "imu" in sens:
         yield "IMU errors at their defaults", variant(lambda c: c["sensors"].pop("imu"))
     if any("tooth_error_sigma_rad" in t for t in sens["tachometers"]):
-        yield "no tooth error", variant(lambda c: [t.pop("tooth_error_sigma_rad", None)
+        yield "no tooth error", variant(lambda c: [(t.pop("tooth_error_sigma_rad", None),
+                                                    t.pop("tooth_error_max_rad", None))
                                                    for t in c["sensors"]["tachometers"]])
     fw = sc.get("firmware", {})
     if fw.get("timer_start_us"):

@@ -187,6 +187,7 @@ struct TachometerParams {
   int wheelset = 0;
   int pulses_per_rev = 200;
   double tooth_error_sigma_rad = 0.0;  ///< tooth-spacing error, 1 sigma (optional key)
+  double tooth_error_max_rad = 0.0;    ///< its bound (optional key; 0: only the 0.45 Delta clip)
 };
 
 /// IMU error model (plant/include/odosil/plant/imu.hpp has the equations). Noise terms use

@@ -17,8 +17,9 @@
 // Errors and faults (set_faults(); without them the edges are exactly those above):
 // - tooth-spacing error: boundary j lies at theta = j*Delta + e(j mod 4N), e drawn once per
 //   run from N(0, sigma^2) (sensors.tachometers[].tooth_error_sigma_rad), clipped to
-//   +-0.45*Delta so that the boundaries keep their order. A fixed error per tooth flank,
-//   repeating every revolution, as on a real pulse disc.
+//   +-tooth_error_max_rad (the pulse generator's datasheet bound; absent: no bound of its
+//   own) and to +-0.45*Delta so that the boundaries keep their order. A fixed error per
+//   tooth flank, repeating every revolution, as on a real pulse disc.
 // - faults (SensorFault, sensor_params.hpp) act on the lines' levels and are sampled at the
 //   true edges (time and reference-point position at the edge instant): each true edge
 //   updates the true level of its channel; the output level of each channel is the true
@@ -56,7 +57,7 @@ class Tachometer {
 
   /// Tooth-spacing error and faults (see above); `position_state_index` is the index of the
   /// reference point's position in the state (the position windows of the faults).
-  void set_faults(double tooth_error_sigma_rad, std::vector<SensorFault> faults,
+  void set_faults(double tooth_error_sigma_rad, double tooth_error_max_rad, std::vector<SensorFault> faults,
                   int position_state_index, std::uint64_t seed);
   /// Tooth-flank error of boundary j [rad] (0 without tooth-spacing error).
   double tooth_error_rad(std::int64_t j) const;
