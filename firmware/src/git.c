@@ -142,7 +142,6 @@ odo_status_t git_init(git_state_t *g, const odo_tacho_params_t *p, const odo_hal
     for (i = 0U; i < ODO_GIT_HIST; i++)
     {
         g->v_hist[i] = 0.0f;
-        g->vf_hist[i] = 0.0f;
         g->t_hist[i] = now_us;
     }
     g->hist_n = 0U;
@@ -181,11 +180,9 @@ static void git_push_hist(git_state_t *g, float v, uint32_t now_us)
     for (i = ODO_GIT_HIST - 1U; i > 0U; i--)
     {
         g->v_hist[i] = g->v_hist[i - 1U];
-        g->vf_hist[i] = g->vf_hist[i - 1U];
         g->t_hist[i] = g->t_hist[i - 1U];
     }
     g->v_hist[0] = v;
-    g->vf_hist[0] = g->v_flank_mps;
     g->t_hist[0] = now_us;
     if (g->hist_n < ODO_GIT_HIST)
     {
@@ -452,16 +449,12 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
     }
     m->accel_valid = (g->hist_n > ODO_CFG_ACCEL_HIST_STEPS);
     m->a_mps2 = 0.0f;
-    m->a_flank_mps2 = 0.0f;
     if (m->accel_valid)
     {
         const uint32_t dt_h = g->t_hist[0] - g->t_hist[ODO_CFG_ACCEL_HIST_STEPS];
         if (dt_h > 0U)
         {
-            const float dt_hs = (float)dt_h * 1.0e-6f;
-            m->a_mps2 = (g->v_hist[0] - g->v_hist[ODO_CFG_ACCEL_HIST_STEPS]) / dt_hs;
-            /* each of the two speeds is off by up to its flank share: so is their difference */
-            m->a_flank_mps2 = (g->vf_hist[0] + g->vf_hist[ODO_CFG_ACCEL_HIST_STEPS]) / dt_hs;
+            m->a_mps2 = (g->v_hist[0] - g->v_hist[ODO_CFG_ACCEL_HIST_STEPS]) / ((float)dt_h * 1.0e-6f);
         }
         else
         {

@@ -479,8 +479,8 @@ static float ins_accel_var(const ins_state_t *s)
 }
 
 /* Wheel i: credible axle, gated update of z = v / (1 + k_i). */
-/* One sigma of a wheel's speed measurement: the wheel noise (fixed and relative) and half the
-   flank errors' share of its bounds (2 flank_m over the window, a bound: the difference of two
+/* One sigma of a wheel's speed measurement in the filter's update (not in its gates: see
+   ins_wheel): the wheel noise (fixed and relative) and half the flank errors' share of its bounds (2 flank_m over the window, a bound: the difference of two
    edge errors each within flank_m has a sigma below it for any distribution of them; without
    it, a disc with edges 25-45 % of their spacing off was taken at 0.02 m/s at one or two edges
    a cycle). */
@@ -502,11 +502,13 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
        in motion), and it cannot judge a wheel: the speed gates still do. Without this every
        wheel was implausible, and the wheels that would have corrected the pitch were refused
        for good: from 216 km/h with a brake held, the INS acceleration ran from -0.8 to
-       +3.9 m/s^2 and its speed to 230 m/s. The gate is widened by the flank errors' share of
-       the wheel acceleration (git.c). */
+       +3.9 m/s^2 and its speed to 230 m/s. Neither this gate nor the slide and slip gate
+       below is widened by the flank errors: a wider gate takes more sliding wheels (at
+       flank_error 0.45 and 67 m/s, every one of a WSP braking), a narrower one refuses more,
+       which the carried report holds. */
     if (cand && m->accel_valid && in->imu_ok &&
         (algo_absf(s->a) <= (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
-        (algo_absf(m->a_mps2 - s->a) > (q->wheel_accel_gate_mps2 + m->a_flank_mps2)))
+        (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
     {
         cand = false;
         *st |= ODO_SS_TACHO_ACCEL_IMPL;
@@ -514,7 +516,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     if (cand)
     {
         const float pred = s->v / (1.0f + s->k[i]);
-        const float sig = ins_wheel_sigma(q, m);
+        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
         const float nu = m->v_mps - pred;
         /* A sustained slide (braking) or slip (traction) at a constant ratio has the train's
            acceleration, and without an accelerometer no wheel acceleration check exists at

@@ -476,7 +476,6 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
             m->edge_length_m = st->git[i].edge_length_m;
             m->flank_m = st->git[i].flank_m;
             m->v_flank_mps = 0.0f;
-            m->a_flank_mps2 = 0.0f;
             m->dir = 0;
             m->measured = st->git[i].measured;
             if (rc == ODO_OK)

@@ -105,10 +105,12 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
     }
     if (m->accel_valid)
     {
-        /* a wheel acceleration from speeds with flank errors is uncertain by a_flank_mps2: only
-           beyond that is it a slip or a slide (a disc with edges 45 % of their spacing off
-           was taken as slipping and sliding from the first second on, at 1.3 m/s) */
-        bool impl = (algo_absf(m->a_mps2) > (ODO_CFG_ADHESION_ACCEL_MPS2 + m->a_flank_mps2));
+        /* The gates of this check are not widened by the flank errors' share of the wheel
+           acceleration: a wider gate takes more sliding or slipping wheels, a narrow one only
+           refuses more, which the dead-reckoned interval holds (widened by the two speeds' flank
+           shares over the span at flank_error 0.45, at 67 m/s the sliding wheels of a WSP
+           braking were taken) */
+        bool impl = (algo_absf(m->a_mps2) > ODO_CFG_ADHESION_ACCEL_MPS2);
         if (in->imu_ok)
         {
             /* before its offset is calibrated, the accelerometer still bounds the train's
@@ -117,7 +119,7 @@ static bool scmt_axle_plausible(const scmt_state_t *s, const scmt_input_t *in, u
                on a train starting at 0.05 m/s^2 were taken as the speed, 0.1 m/s above it */
             const float a_imu = in->accel_x_mps2 - (s->offset_valid ? s->a_offset : 0.0f);
             const float unc = s->offset_valid ? s->offset_unc : ODO_CFG_ACC_OFFSET_MAX_MPS2;
-            if (algo_absf(m->a_mps2 - a_imu) > ((ODO_CFG_IMU_GATE_MPS2 + unc) + m->a_flank_mps2))
+            if (algo_absf(m->a_mps2 - a_imu) > (ODO_CFG_IMU_GATE_MPS2 + unc))
             {
                 impl = true;
             }

@@ -197,7 +197,6 @@ typedef struct
     float    v_mps;             /**< last measured speed [m/s], signed */
     float    v_flank_mps;       /**< the flank errors' share of that measurement's bounds [m/s] */
     float    v_hist[ODO_GIT_HIST]; /**< speed at the last steps, newest at index 0 */
-    float    vf_hist[ODO_GIT_HIST]; /**< the flank share of each v_hist entry [m/s] */
     uint32_t hist_n;            /**< valid entries of v_hist */
     uint32_t single_a;          /**< consecutive steps with only channel A counting */
     uint32_t single_b;          /**< consecutive steps with only channel B counting */
@@ -213,8 +212,6 @@ typedef struct
     float    v_lo_mps;    /**< lower bound of the wheel speed (quantisation) [m/s] */
     float    v_hi_mps;    /**< upper bound of the wheel speed (quantisation) [m/s] */
     float    a_mps2;      /**< wheel acceleration over the history [m/s^2] */
-    float    a_flank_mps2; /**< the flank errors' share of its uncertainty [m/s^2]: the two
-                                speeds' flank shares over the history's span */
     int64_t  d_step_um;   /**< signed wheel distance counted this step [um] */
     uint32_t age_us;      /**< time since the newest edge [us] */
     uint32_t status;      /**< ODO_SS_TACHO_* bits (unshifted) */
