@@ -356,6 +356,30 @@ def test_resume_of_a_finished_search_with_another_seed_is_refused(tmp_path):
     assert "--resume" in str(exc.value)
 
 
+def test_the_objective_option_replaces_the_spaces_and_resume_needs_the_same(tmp_path):
+    """`odosil falsify --objective`: the guided search minimises that robustness (each run's
+    objective is its value), summary.json names it, a --resume with another is refused, and
+    a name outside space.OBJECTIVES is an input error naming --objective."""
+    from odosil.falsify import falsify
+    space = _space_without_reversal(tmp_path)
+    s = falsify(space, tmp_path / "s", 4, seed=1, progress=None, max_counterexamples=0,
+                runner=_synthetic_runner, objective="speed.scmt")
+    assert s["objective"] == "speed.scmt"
+    assert [r["objective"] for r in s["runs"]] == [r["robustness"]["speed.scmt"] for r in s["runs"]]
+    d = falsify(space, tmp_path / "d", 4, seed=1, progress=None, max_counterexamples=0,
+                runner=_synthetic_runner, objective="distance")
+    assert [r["objective"] for r in d["runs"]] == [
+        min(r["robustness"]["distance.scmt"], r["robustness"]["distance.ins_git"]) for r in d["runs"]]
+    with pytest.raises(InputErrors) as exc:
+        falsify(space, tmp_path / "s", 4, seed=1, resume=True, progress=None,
+                runner=_synthetic_runner, objective="distance")
+    assert "--objective" in str(exc.value)
+    with pytest.raises(InputErrors) as exc:
+        falsify(space, tmp_path / "x", 4, seed=1, progress=None, runner=_synthetic_runner,
+                objective="distance.radar")
+    assert "--objective" in str(exc.value) and "speed.ins_git" in str(exc.value)
+
+
 # ---- shrinking ---------------------------------------------------------------------
 def test_every_shrink_candidate_is_valid_simpler_and_inside_the_wheel_tolerance(tmp_path):
     path = _space_without_reversal(tmp_path, **{"wheels.edge_share": 0.5})

@@ -178,7 +178,7 @@ def _cmd_falsify(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     summary = F.falsify(args.space, Path(args.out), args.budget, workers=args.workers,
                         scheduler=args.scheduler, timeout_s=args.timeout, resume=args.resume,
-                        seed=args.seed, progress=sys.stderr)
+                        seed=args.seed, progress=sys.stderr, objective=args.objective)
     c = summary["counts"]
     print(f"{summary['space']}: {c['runs']} runs ({c['random']} random, {c['guided']} "
           f"guided), {c['errors']} errors, {c['violating_runs']} violating runs "
@@ -327,6 +327,10 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--resume", action="store_true",
                    help="continue the search stored in DIR (same space and seed)")
     f.add_argument("--seed", type=int, metavar="N", help="search seed (default: the space's)")
+    f.add_argument("--objective", metavar="NAME",
+                   help="robustness minimised by the guided search, replacing the space's "
+                   "search.objective: min, distance, speed, distance.scmt, distance.ins_git, "
+                   "speed.scmt or speed.ins_git (--resume needs the same)")
     f.add_argument("--promote", metavar="ID", help="turn counterexample ID of DIR into a "
                    "golden vector (vectors/golden/NAME/)")
     f.add_argument("--name", metavar="NAME", help="--promote: the vector's name "

@@ -27,7 +27,7 @@ from ..errors import EXIT_FAILED, EXIT_PASSED, InputError, InputErrors
 from ..run import jsonable, write_json
 from .robustness import PROPERTIES, run_robustness
 from .search import MARKER, Search, run_id
-from .space import Space, load_space
+from .space import OBJECTIVES, Space, load_space
 
 __all__ = ["falsify", "load_space", "rerun_scenario", "promote", "Space"]
 
@@ -58,9 +58,16 @@ def falsify(space_file: str | Path, out: str | Path, budget: int, workers: int |
             scheduler: str | None = None, timeout_s: float | None = None,
             resume: bool = False, seed: int | None = None,
             progress: TextIO | None = sys.stderr, shrink_budget: int | None = None,
-            max_counterexamples: int | None = None, runner=None) -> dict:
-    """Search, shrink, write the outputs; returns summary.json's content."""
+            max_counterexamples: int | None = None, runner=None,
+            objective: str | None = None) -> dict:
+    """Search, shrink, write the outputs; returns summary.json's content. ``objective``
+    replaces the space's ``search.objective`` (one of space.OBJECTIVES)."""
     space = load_space(space_file)
+    if objective is not None:
+        if objective not in OBJECTIVES:
+            raise InputErrors([InputError("odosil falsify", "--objective",
+                                          f"one of {', '.join(OBJECTIVES)}", repr(objective))])
+        space.data["search"]["objective"] = objective
     if not isinstance(budget, int) or budget < 1:
         raise InputErrors([InputError("odosil falsify", "--budget", "an integer >= 1",
                                       repr(budget))])

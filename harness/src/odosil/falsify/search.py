@@ -126,18 +126,20 @@ class Search:
                       f"{' ...' if len(lost) > 10 else ''}): they run again", file=sys.stderr)
         sha = file_sha256(space.file)
         if resume:
-            for key, want in (("falsify_space_sha256", sha), ("falsify_seed", str(self.seed))):
+            for key, want in (("falsify_space_sha256", sha), ("falsify_seed", str(self.seed)),
+                              ("falsify_objective", self.which)):
                 got = self.store.get_meta(key)
                 if got is not None and got != want:
                     self.store.close()
                     raise InputErrors([InputError(
                         "odosil falsify", "--resume",
-                        f"the space file and seed that {self.out} was searched with "
-                        f"({key.split('_', 1)[1]} {got[:16]})",
-                        f"{want[:16]}: start a new folder, or resume with the same space "
-                        "and --seed")])
+                        f"the space file, seed and objective that {self.out} was searched "
+                        f"with ({key.split('_', 1)[1]} {got[:16]})",
+                        f"{want[:16]}: start a new folder, or resume with the same space, "
+                        "--seed and --objective")])
         self.store.set_meta("falsify_space_sha256", sha)
         self.store.set_meta("falsify_seed", str(self.seed))
+        self.store.set_meta("falsify_objective", self.which)
         (self.out / "runs").mkdir(exist_ok=True)
         (self.out / "points").mkdir(exist_ok=True)
         write_json(self.out / MARKER, {"space": str(space.file), "space_name": space.name,
