@@ -79,6 +79,7 @@ odo_status_t scmt_init(scmt_state_t *s)
     s->dead_reckoning = false;
     s->dr_sign = 0;
     s->dr_both_ways = false;
+    s->dr_at_rest = false;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         s->recover_n[i] = 0U;
@@ -367,6 +368,7 @@ static void scmt_enter_dr(scmt_state_t *s, const scmt_input_t *in)
     s->v_max = scmt_maxf(s->v_max, v_hist_top);
     s->dr_sign = scmt_sign(s->v_est);
     s->dr_both_ways = false;
+    s->dr_at_rest = false;
     s->dead_reckoning = true;
     s->still_n = 0U;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
@@ -375,7 +377,7 @@ static void scmt_enter_dr(scmt_state_t *s, const scmt_input_t *in)
     }
 }
 
-static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
+static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, float creep)
 {
     float a_used = s->a_trusted;
     float a_unc = ODO_CFG_ACC_UNC_NOIMU_MPS2;
@@ -428,6 +430,19 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
             (((m->status & ODO_SS_TACHO_STANDSTILL) != 0U) ||
              (m->fresh && ((((int32_t)m->dir) * s->dr_sign) < 0))))
         {
+            if ((!s->dr_both_ways) && s->dr_at_rest)
+            {
+                /* released from rest: the train may have crept the other way meanwhile (see
+                   the report in scmt_step), so the bound against dr_sign starts from there */
+                if (s->dr_sign < 0)
+                {
+                    s->v_max = scmt_maxf(s->v_max, creep);
+                }
+                else
+                {
+                    s->v_min = scmt_minf(s->v_min, -creep);
+                }
+            }
             s->dr_both_ways = true;
         }
     }
@@ -448,6 +463,10 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt)
     }
     if (!s->dr_both_ways)
     {
+        if (((s->dr_sign > 0) && (s->v_min <= 0.0f)) || ((s->dr_sign < 0) && (s->v_max >= 0.0f)))
+        {
+            s->dr_at_rest = true;
+        }
         if (s->dr_sign > 0)
         {
             s->v_min = scmt_maxf(s->v_min, 0.0f);
@@ -485,6 +504,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     float dt;
     float len = 0.0f;
     float slack = 0.0f;
+    float creep;
     const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
                                             (in != NULL) ? in->dt_us : 0U);
     if (rc != ODO_OK)
@@ -493,6 +513,8 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     }
     dt = (float)in->dt_us * 1.0e-6f;
     algo_scan_axles(in->axle, st, &all_still, &len, &slack);
+    /* the fastest creep without an edge: the rest bound sqrt(2 a_max G) of the largest edge slack */
+    creep = algo_sqrt_upper((2.0f * ODO_CFG_ADHESION_ACCEL_MPS2) * algo_largest_edge_m(slack, p));
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
@@ -556,7 +578,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
         }
         else
         {
-            scmt_dead_reckon(s, in, dt);
+            scmt_dead_reckon(s, in, dt, creep);
         }
     }
     else if (sel != SCMT_NONE)
@@ -583,7 +605,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
             s->still_n = 0U;
         }
         s->measured = true;
-        scmt_dead_reckon(s, in, dt);
+        scmt_dead_reckon(s, in, dt, creep);
     }
 
     /* report */
@@ -625,6 +647,24 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     r->v_est_mps = s->v_est;
     r->v_min_mps = scmt_minf(s->v_min, s->v_est);
     r->v_max_mps = scmt_maxf(s->v_max, s->v_est);
+    if (s->dead_reckoning && (!s->dr_both_ways) && s->dr_at_rest)
+    {
+        /* Dead reckoning's bounds keep their sign until an axle shows rest or the other way
+           (scmt_dead_reckon), but a train that may have come to rest can creep the other way
+           by less than one edge without an edge: its speed is then below the rest bound
+           sqrt(2 a_max G) of the largest edge slack G (a reverse run that stopped in dead
+           reckoning crept forward at 5.4e-6 m/s outside [-0.94, 0] m/s, falsify run r000001
+           of seed 15). The distance needs nothing more: its one-edge allowance covers it.
+           Once an axle shows the creep, the carried bound starts from it (scmt_dead_reckon). */
+        if (s->dr_sign < 0)
+        {
+            r->v_max_mps = scmt_maxf(r->v_max_mps, creep);
+        }
+        else
+        {
+            r->v_min_mps = scmt_minf(r->v_min_mps, -creep);
+        }
+    }
     r->a_mps2 = s->a_est;
     r->direction = s->direction;
     r->standstill = s->standstill;

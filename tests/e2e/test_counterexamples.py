@@ -4,7 +4,8 @@ The scenarios of vectors/scenarios/counterexamples/ are the ones that broke it o
 firmware before issue #15 (each file says how: INS/GIT containment 0.68 with wheel creep
 absorbed as a scale error, 0.002 with wheels worn inside the tolerance; the falsify-* files
 were found by `odosil falsify` and shrunk, each file says how); every file there is
-run through `odosil run` and must hold for both algorithms. Marked slow (about 2 min)."""
+run through `odosil run` and must hold for both algorithms; SCMT's speed interval is checked
+too, with its known misses listed. Marked slow (about 1 min)."""
 
 from __future__ import annotations
 
@@ -40,7 +41,8 @@ def test_the_counterexamples_of_issue_15_are_kept():
     assert {"ins-scale-absorbs-slip", "ins-worn-wheels-balises",
             "falsify-braking-start-in-motion-worn-wheels", "falsify-locked-wheels-slide-to-rest",
             "falsify-zupt-narrows-a-dead-reckoned-distance",
-            "falsify-late-balise-on-a-flooded-bus", "falsify-flank-error-low-speed-start"} <= set(CASES), CASES
+            "falsify-late-balise-on-a-flooded-bus", "falsify-flank-error-low-speed-start",
+            "falsify-dead-reckoned-stop-creeps-back"} <= set(CASES), CASES
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -49,17 +51,37 @@ def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, 
     assert results[case][algorithm]["interval"]["containment"] == 1.0, case
 
 
-# KNOWN (2026-12-24): since a wheel that slid under braking is re-adopted as soon as it is
-# back in the gate (without it INS/GIT's estimate ran away on degraded braking), the
-# emergency stop of this counterexample re-adopts a still-sliding wheel: the speed interval
-# misses the truth in 0.55 % of the cycles (its distance interval holds). Strict xfail:
-# fails the suite again once it holds.
-KNOWN_SPEED_MISSES = {"falsify-zupt-narrows-a-dead-reckoned-distance"}
+# KNOWN: none. (falsify-zupt-narrows-a-dead-reckoned-distance missed in 0.55 % of the cycles
+# from d195d2b until the flank-error bound: it holds since.) A case listed here is a strict
+# xfail with its reason.
+KNOWN_SPEED_MISSES: set[str] = set()
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_ins_git_speed_interval_contains_the_true_speed_in_every_cycle(results, case, request):
     if case in KNOWN_SPEED_MISSES:
         request.applymarker(pytest.mark.xfail(
-            strict=True, reason=f"{case}: a still-sliding wheel re-adopted under braking (see above)"))
+            strict=True, reason=f"{case}: see KNOWN_SPEED_MISSES"))
     assert results[case]["ins_git"]["speed"]["interval_containment"] == 1.0, case
+
+
+# SCMT's speed interval (issue #15: "speed-interval violations are reported too"): held by
+# every counterexample except those listed, each with its reason. Strict xfail.
+KNOWN_SCMT_SPEED_MISSES: dict[str, str] = {
+    # traction on low adhesion from 0.2 m/s: both axles slip together at the anti-slip's
+    # pace (wheels 0.30 m/s, train 0.20 m/s at t = 3.99 s, 7.4 % of the cycles outside),
+    # too slowly for SCMT's acceleration checks; the traction class of issue #15 for SCMT
+    "ins-scale-absorbs-slip": "SCMT takes two axles slipping together at a low-speed start",
+    # an emergency brake from 14.6 m/s at power-up: both axles slide from the first cycles
+    # (wheels 14.07 m/s, train 14.64 m/s at t = 0.05 s, 12 cycles outside): no wheel bounds
+    # the speed from above under a brake; the braking-slide class (vectors/scenarios/open/)
+    "falsify-zupt-narrows-a-dead-reckoned-distance":
+        "SCMT takes two axles sliding together from power-up under an emergency brake",
+}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_scmt_speed_interval_contains_the_true_speed_in_every_cycle(results, case, request):
+    if case in KNOWN_SCMT_SPEED_MISSES:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_SCMT_SPEED_MISSES[case]))
+    assert results[case]["scmt"]["speed"]["interval_containment"] == 1.0, case

@@ -385,6 +385,8 @@ typedef struct
     int32_t  dr_sign;         /**< direction of motion when dead reckoning began (+1/-1/0) */
     bool     dr_both_ways;    /**< since dead reckoning began an axle has been still or turned against
                                    dr_sign: the train may have passed through rest and reversed */
+    bool     dr_at_rest;      /**< since dead reckoning began its bounds have reached rest (the
+                                   one against dr_sign was clamped at 0) */
     uint32_t recover_n[ODO_TACHO_MAX]; /**< consecutive credible steps while dead reckoning */
     uint32_t still_n;         /**< consecutive steps that look like standstill in dead reckoning */
     bool     measured;        /**< an axle has measured a speed (or standstill) since power-up */
