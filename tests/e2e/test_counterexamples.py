@@ -85,3 +85,26 @@ def test_scmt_speed_interval_contains_the_true_speed_in_every_cycle(results, cas
     if case in KNOWN_SCMT_SPEED_MISSES:
         request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_SCMT_SPEED_MISSES[case]))
     assert results[case]["scmt"]["speed"]["interval_containment"] == 1.0, case
+
+
+def test_a_failing_run_prints_each_failing_figure_with_its_value_limit_and_clause(built, tmp_path,
+                                                                                 capsys):
+    """issue #17: `odosil run` printed only `scmt: FAIL`. On the flank-error counterexample
+    SCMT fails its accuracy figures (its interval holds): each is printed under its FAIL line
+    with the value, the limit and the SUBSET-041 clause, as junit.xml says them."""
+    import xml.etree.ElementTree as ET
+    from odosil.cli import main
+    case = COUNTEREXAMPLES / "falsify-flank-error-low-speed-start.yaml"
+    assert main(["run", str(case), "--out", str(tmp_path / "r"), "--keep-streams", "none"]) == 1
+    out = capsys.readouterr().out.splitlines()
+    i = out.index("falsify-flank-error-low-speed-start.scmt: FAIL")
+    detail = []
+    for line in out[i + 1:]:
+        if not line.startswith("  "):
+            break
+        detail.append(line.strip())
+    assert detail, out
+    assert all("(SUBSET-041 §5.3.1." in line and any(op in line for op in (" > ", " ≥ ", " < "))
+               for line in detail), detail
+    messages = {f.get("message") for f in ET.parse(tmp_path / "r" / "junit.xml").iter("failure")}
+    assert set(detail) <= messages, (detail, messages)

@@ -54,8 +54,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
                           rerun=rerun or (f"odosil run --campaign {args.campaign} --run-id "
                                           f"{args.run_id} --out DIR" if args.campaign is not None
                                           else f"odosil run {args.scenario} --out DIR"))
+    from . import scoring
     for r in result["results"]:
         print(f"{sc.name}.{r.get('algorithm', '?')}: {'PASS' if r.get('pass') else 'FAIL'}")
+        if not r.get("pass") and "speed" in r:
+            # each failing figure with its value, its limit and its clause
+            for fid in scoring.failed_figures(r):
+                print(f"  {scoring.failure_message(fid, scoring.figure_value(r, fid))}")
     print(f"{'PASS' if result['pass'] else 'FAIL'}: results in {args.out}")
     return exit_code(result)
 
