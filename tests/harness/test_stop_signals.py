@@ -291,3 +291,45 @@ def test_sigterm_stops_odosil_falsify_its_workers_and_runs_and_the_search_resume
         done.stderr[:500]
     assert sorted(_stored(out)) == [f"r{n:06d}" for n in range(8)]
     assert json.loads((out / "summary.json").read_text())["counts"]["runs"] == 8
+
+
+@pytest.mark.e2e
+@pytest.mark.slow
+def test_sigterm_to_a_dask_campaign_stops_the_runs_on_its_workers(built, tmp_path):
+    """issue #20 item 5 on the Dask engine: the campaign's stop reaches the tasks through
+    the scheduler (engines.run_task watches the campaign's distributed.Event): the run on
+    the worker, its plant and runner, and its staging folder are gone within the stop's
+    wait, and nothing is stored. Before, the task ran on to the end of its scenario after the
+    campaign had exited, and then wrote its run folder into the campaign's folder."""
+    distributed = pytest.importorskip("distributed")
+    long = _scenario(tmp_path, "long-hold", 5000)
+    camp = {"name": "sigdask", "seed": 1, "runs": [{"id": "a-long", "scenario": long.name}]}
+    (tmp_path / "camp.yaml").write_text(yaml.safe_dump(camp, sort_keys=False))
+    out = tmp_path / "out"
+    me = os.getpid()
+
+    def on_the_worker():
+        procs = descendants(me)
+        live = {st[1] for st in procs.values() if st[2] != "Z"}
+        return procs if {"odosil-plant", "odosil-fw-runne"} <= live else None
+
+    def run_processes():
+        return [f"{pid} {st[1]}" for pid, st in descendants(me).items()
+                if st[2] != "Z" and st[1] in ("odosil-plant", "odosil-fw-runne")]
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        proc = odosil("campaign", str(tmp_path / "camp.yaml"), "--out", str(out),
+                      "--scheduler", cluster.scheduler_address)
+        wait_for("the run's plant and runner on the Dask worker", on_the_worker, proc)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+        assert proc.returncode == 128 + signal.SIGTERM, err.decode()[-3000:]
+        deadline = time.monotonic() + 15
+        while run_processes() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert run_processes() == [], "the run went on on the Dask worker"
+        time.sleep(1.0)  # a task that went on would write its folder now
+        assert partial_folders(out) == []
+        assert not (out / "runs" / "a-long").exists()
+        assert _stored(out) == {}

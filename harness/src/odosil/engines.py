@@ -129,11 +129,64 @@ def run_task(spec: dict) -> dict:
     None, "timings": {phase: s} or None}`` (phases: run.run_scenario); never raises for
     a run's failure.
     """
+    stop = _stop_event(spec)
+    if stop is not None and _is_set(stop):  # the campaign was stopped before this task began
+        return {"record": _error(spec, "not run: the campaign was stopped"), "log_tail": "",
+                "wall_s": None, "pipeline_s": None}
     worker = _take_worker(spec.get("env") or {})
-    answer, alive = _run_on(worker, spec)
+    done = threading.Event()
+    watch = None
+    if stop is not None:
+        # the campaign's stop (SIGINT, SIGTERM, SIGHUP to it) reaches a task on a Dask
+        # worker only through the scheduler: a thread cannot be interrupted, so this one
+        # watches the campaign's event and SIGKILLs the warm worker; the run's process group
+        # and staging folder then go as after any worker's death (_run_on)
+        watch = threading.Thread(target=_watch_stop, args=(stop, worker, done), daemon=True,
+                                 name=f"odosil-stop-watch-{spec['id']}")
+        watch.start()
+    try:
+        answer, alive = _run_on(worker, spec)
+    finally:
+        done.set()
+    if watch is not None:
+        watch.join()
+        if _is_set(stop):
+            alive = False
+            answer = {"record": _error(spec, "stopped: the campaign was stopped"),
+                      "log_tail": answer.get("log_tail", ""), "wall_s": None, "pipeline_s": None}
     if alive:
         _give_back(worker)
     return answer
+
+
+STOP_POLL_S = 0.25  # how often a Dask task looks at its campaign's stop event
+
+
+def _stop_event(spec: dict):
+    """The campaign's stop event (a distributed.Event) of a task on a Dask worker, or None
+    (local engine, or not inside a Dask task)."""
+    name = spec.get("stop_event")
+    if not name:
+        return None
+    try:
+        from distributed import Event, get_client
+        return Event(name, client=get_client())
+    except (ImportError, ValueError, OSError):
+        return None
+
+
+def _is_set(event) -> bool:
+    try:
+        return bool(event.is_set())
+    except Exception:  # noqa: BLE001 - the scheduler is gone: the campaign is too
+        return True
+
+
+def _watch_stop(event, worker: "WarmWorker", done: threading.Event) -> None:
+    while not done.wait(STOP_POLL_S):
+        if _is_set(event):
+            _kill_group(worker.proc.pid)  # its stdout ends: _run_on does the rest
+            return
 
 
 def _alive(pid: int) -> bool:
@@ -705,10 +758,14 @@ class DaskEngine:
                                           "(tcp://HOST:PORT)", f"{address!r}: {exc}")])
 
     def map(self, specs: list[dict]) -> Iterator[tuple[dict, dict]]:
-        from distributed import as_completed
+        import uuid
+        from distributed import Event, as_completed
         client = self.client
+        name = f"odosil-stop-{uuid.uuid4().hex}"
+        futures: dict = {}
         try:
-            futures = {client.submit(run_task, s, pure=False, retries=0): s for s in specs}
+            futures = {client.submit(run_task, dict(s, stop_event=name), pure=False,
+                                     retries=0): s for s in specs}
             for fut in as_completed(list(futures), loop=client.loop):
                 spec = futures[fut]
                 try:
@@ -717,9 +774,29 @@ class DaskEngine:
                     answer = {"record": _error(spec, f"the Dask task failed: {exc!r}"),
                               "log_tail": repr(exc), "wall_s": None, "pipeline_s": None}
                 yield spec, answer
+        except BaseException:
+            # stopped (a signal, or the consumer gave up): tell the tasks, wait until the
+            # running ones have ended their runs, then drop the rest
+            if futures:
+                self._stop(Event(name, client=client), list(futures))
+            raise
         finally:
             if not self.persistent:
                 client.close()
+
+    def _stop(self, event, futures: list) -> None:
+        try:
+            event.set()
+            keys = {f.key for f in futures}
+            deadline = time.monotonic() + STOP_WAIT_S + 5.0
+            while time.monotonic() < deadline:
+                busy = {k for ks in self.client.processing().values() for k in ks}
+                if not busy & keys:
+                    break
+                time.sleep(0.1)
+            self.client.cancel(futures, force=True)
+        except Exception:  # noqa: BLE001 - the scheduler is gone: nothing runs there
+            pass
 
     def close(self) -> None:
         self.client.close()
