@@ -25,6 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     uint32_t now;
     p.wheel_diameter_m = 0.3f + 1.2f * ((float)fuzz_u16(&in) / 65535.0f);
     p.pulses_per_rev = 1U + (fuzz_u16(&in) % 1024U);
+    p.flank_error = 0.5f * ((float)fuzz_u8(&in) / 255.0f); /* the whole admitted range [0, 0.5] */
     now = fuzz_u32(&in);
     cap.edge_count[0] = fuzz_u32(&in);
     cap.edge_count[1] = fuzz_u32(&in);

@@ -99,6 +99,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         p->tacho[i].wheel_diameter_m = 0.3f + 1.2f * ((float)fuzz_u16(&in) / 65535.0f);
         p->tacho[i].pulses_per_rev = 1U + (fuzz_u16(&in) % 1024U);
+        p->tacho[i].flank_error = 0.5f * ((float)fuzz_u8(&in) / 255.0f);
     }
     p->wheel_diameter_tolerance = 0.2f * ((float)fuzz_u8(&in) / 255.0f);
     p->imu.present = fuzz_u8(&in) & 1U;
