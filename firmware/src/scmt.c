@@ -377,7 +377,16 @@ static void scmt_enter_dr(scmt_state_t *s, const scmt_input_t *in)
     }
 }
 
-static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, float creep)
+/* The fastest creep without an edge [m/s]: the rest bound sqrt(2 a_max G) of the largest edge
+   slack G on the largest admitted wheel. Computed only where it is used (a root each cycle cost
+   SCMT 22 % more instructions per cycle). */
+static float scmt_creep_mps(float slack_m, const odo_params_t *p)
+{
+    return algo_sqrt_upper((2.0f * ODO_CFG_ADHESION_ACCEL_MPS2) * algo_largest_edge_m(slack_m, p));
+}
+
+static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, float slack_m,
+                             const odo_params_t *p)
 {
     float a_used = s->a_trusted;
     float a_unc = ODO_CFG_ACC_UNC_NOIMU_MPS2;
@@ -434,6 +443,7 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, 
             {
                 /* released from rest: the train may have crept the other way meanwhile (see
                    the report in scmt_step), so the bound against dr_sign starts from there */
+                const float creep = scmt_creep_mps(slack_m, p);
                 if (s->dr_sign < 0)
                 {
                     s->v_max = scmt_maxf(s->v_max, creep);
@@ -504,7 +514,6 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     float dt;
     float len = 0.0f;
     float slack = 0.0f;
-    float creep;
     const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
                                             (in != NULL) ? in->dt_us : 0U);
     if (rc != ODO_OK)
@@ -513,8 +522,6 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     }
     dt = (float)in->dt_us * 1.0e-6f;
     algo_scan_axles(in->axle, st, &all_still, &len, &slack);
-    /* the fastest creep without an edge: the rest bound sqrt(2 a_max G) of the largest edge slack */
-    creep = algo_sqrt_upper((2.0f * ODO_CFG_ADHESION_ACCEL_MPS2) * algo_largest_edge_m(slack, p));
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
         cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
@@ -578,7 +585,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
         }
         else
         {
-            scmt_dead_reckon(s, in, dt, creep);
+            scmt_dead_reckon(s, in, dt, slack, p);
         }
     }
     else if (sel != SCMT_NONE)
@@ -605,7 +612,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
             s->still_n = 0U;
         }
         s->measured = true;
-        scmt_dead_reckon(s, in, dt, creep);
+        scmt_dead_reckon(s, in, dt, slack, p);
     }
 
     /* report */
@@ -656,6 +663,7 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
            reckoning crept forward at 5.4e-6 m/s outside [-0.94, 0] m/s, falsify run r000001
            of seed 15). The distance needs nothing more: its one-edge allowance covers it.
            Once an axle shows the creep, the carried bound starts from it (scmt_dead_reckon). */
+        const float creep = scmt_creep_mps(slack, p);
         if (s->dr_sign < 0)
         {
             r->v_max_mps = scmt_maxf(r->v_max_mps, creep);
