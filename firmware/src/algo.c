@@ -36,10 +36,7 @@ void algo_scan_axles(const git_meas_t axle[ODO_TACHO_MAX], uint32_t st[ODO_TACHO
             *all_still = false;
         }
         *len_m = (axle[i].edge_length_m > *len_m) ? axle[i].edge_length_m : *len_m;
-        {
-            const float sl = axle[i].edge_length_m + (2.0f * axle[i].flank_m);
-            *slack_m = (sl > *slack_m) ? sl : *slack_m;
-        }
+        *slack_m = (axle[i].gap_m > *slack_m) ? axle[i].gap_m : *slack_m;
     }
 }
 

@@ -434,7 +434,7 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
         git_push_hist(g, g->v_mps, now_us);
     }
     m->edge_length_m = len;
-    m->flank_m = g->flank_m;
+    m->gap_m = g->gap_m;
     m->v_flank_mps = g->v_flank_mps;
     m->v_hist_ext_mps = 0.0f;
     {

@@ -474,7 +474,7 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
             m->accel_valid = false;
             m->v_hist_ext_mps = 0.0f;
             m->edge_length_m = st->git[i].edge_length_m;
-            m->flank_m = st->git[i].flank_m;
+            m->gap_m = st->git[i].gap_m;
             m->v_flank_mps = 0.0f;
             m->dir = 0;
             m->measured = st->git[i].measured;

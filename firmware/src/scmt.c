@@ -283,7 +283,7 @@ static void scmt_measured(scmt_state_t *s, const odo_params_t *p, const scmt_inp
         /* source change: this step's counted edges may overlap what the previous source
            already integrated, and the window boundary is uncertain by one edge */
         const int64_t sw = ((dd < 0) ? -dd : dd) +
-                           algo_ceil_um(algo_largest_edge_m(m->edge_length_m + (2.0f * m->flank_m), p));
+                           algo_ceil_um(algo_largest_edge_m(m->gap_m, p));
         s->over_um += sw;
         s->under_um += sw;
     }

@@ -219,7 +219,8 @@ typedef struct
     bool     accel_valid; /**< a_mps2 is computed from a full history */
     float    v_hist_ext_mps; /**< history speed of largest magnitude (signed) [m/s] */
     float    edge_length_m;  /**< edge length [m] */
-    float    flank_m;        /**< bound on an edge's position error [m] (git_state_t.flank_m) */
+    float    gap_m;          /**< largest spacing of two successive edges [m] (git_state_t.gap_m):
+                                  one edge and the flank errors at its two ends */
     float    v_flank_mps;    /**< the share of the flank errors in the speed bounds [m/s]: 2 flank_m
                                   over the measurement's window (0 when no speed was measured) */
     int8_t   dir;         /**< +1, -1, 0 */
