@@ -42,6 +42,9 @@
 
 #define INS_F_BAD (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT | ODO_SS_TACHO_HAL_FAULT)
 #define INS_ROLL_MAX_RAD 0.15f /* steepest cant (180 mm on 1.5 m) with margin [rad] */
+/* steepest pitch: the steepest gradient (ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2 over g, 40 permille)
+   and the carbody's pitch on its suspension and in vertical curves (0.02 rad) [rad] */
+#define INS_PITCH_MAX_RAD ((ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2 / INS_G_MPS2) + 0.02f)
 /* Wheel scale random walk once a balise has been passed [1/sqrt(s)]: creep. A motored axle
    over-reads by ~0.5 % in traction and by less at cruise (more on a rising gradient), changing
    within ~100 s of tractive effort; a balise pair calibrates the scales to a few 1e-4, so with
@@ -207,6 +210,24 @@ odo_status_t ins_init(ins_state_t *s, const odo_params_t *p, const ins_params_t 
     return ODO_OK;
 }
 
+/* No rail vehicle pitches beyond INS_PITCH_MAX_RAD: an estimate beyond it is the filter's own
+   error (a gyro bias beyond its prior, integrated from a start in motion with no rest to see
+   it: the pitch ran to 0.45 rad and the acceleration to -4.4 m/s^2 on a train at rest, whose
+   wheels, then taken, gave an interval the runaway carried off the truth within 0.5 s, falsify
+   run r000121 of the 240-run search). It is brought back to the bound, with at least the
+   variance of an error as large as the bound: the truth is anywhere within it. */
+static void ins_clamp_pitch(ins_state_t *s)
+{
+    if ((s->pitch > INS_PITCH_MAX_RAD) || (s->pitch < -INS_PITCH_MAX_RAD))
+    {
+        s->pitch = (s->pitch > 0.0f) ? INS_PITCH_MAX_RAD : -INS_PITCH_MAX_RAD;
+        if (s->P[INS_TH][INS_TH] < (INS_PITCH_MAX_RAD * INS_PITCH_MAX_RAD))
+        {
+            s->P[INS_TH][INS_TH] = INS_PITCH_MAX_RAD * INS_PITCH_MAX_RAD;
+        }
+    }
+}
+
 /* Inject a correction dx into the nominal state. */
 static void ins_inject(ins_state_t *s, const float dx[INS_N])
 {
@@ -218,6 +239,7 @@ static void ins_inject(ins_state_t *s, const float dx[INS_N])
     s->v += dx[INS_V];
     s->bias += dx[INS_B];
     s->pitch += dx[INS_TH];
+    ins_clamp_pitch(s);
     s->k[0] += dx[INS_K0];
     s->k[1] += dx[INS_K1];
     s->gyro_bias_rps[1] += dx[INS_BG];
@@ -377,6 +399,7 @@ static float ins_attitude(ins_state_t *s, const ins_input_t *in, float dt)
             }
         }
         s->pitch += ((-wy * cphi) + (wz * ins_sin(s->roll))) * dt;
+        ins_clamp_pitch(s);
         f_tg = cphi * dt;
     }
     return f_tg;
@@ -504,13 +527,75 @@ static float ins_wheel_sigma(const ins_params_t *q, const git_meas_t *m)
     return (q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps))) + (0.5f * m->v_flank_mps);
 }
 
+/* The phase of the non-gravitational force on the train along the direction dir (+1, -1; 0:
+   unknown): the accelerometer's specific force less its bias, whatever the gradient and the
+   filter's pitch. -1: it opposes the motion (a brake: wheels can under-read), +1: it drives it
+   (traction: they can over-read), each beyond interval_sigma of the bias's uncertainty and
+   ODO_CFG_STILL_ACCEL_MPS2 (noise, running resistance); 0: neither is known (or no IMU). */
+static int32_t ins_force_phase(const ins_state_t *s, const ins_input_t *in, int8_t dir)
+{
+    int32_t phase = 0;
+    if (in->imu_ok && (dir != 0))
+    {
+        const float f_dir = (in->f_mps2[0] - s->bias) * ((dir < 0) ? -1.0f : 1.0f);
+        const float f_m = (s->prm.interval_sigma * algo_sqrt_upper(s->P[INS_B][INS_B])) + ODO_CFG_STILL_ACCEL_MPS2;
+        if (f_dir < -f_m)
+        {
+            phase = -1;
+        }
+        else if (f_dir > f_m)
+        {
+            phase = 1;
+        }
+        else
+        {
+            /* unknown */
+        }
+    }
+    return phase;
+}
+
+/* The bound of wheel i's scale error by construction: the tolerance and the estimate, or
+   interval_sigma of its balise calibration, whichever is the smaller. */
+static float ins_scale_bound(const ins_state_t *s, uint32_t i, float tol_d)
+{
+    const uint32_t ki = INS_K0 + i;
+    const float k_box = tol_d + algo_absf(s->k[i]);
+    const float k_cal = s->prm.interval_sigma * algo_sqrt_upper(s->P[ki][ki]);
+    return (k_cal < k_box) ? k_cal : k_box;
+}
+
+/* An axle that can be compared: measured, with new edges, healthy, not at standstill. */
+static bool ins_axle_usable(const git_meas_t *m)
+{
+    return m->measured && m->fresh && ((m->status & (INS_F_BAD | ODO_SS_TACHO_STANDSTILL)) == 0U);
+}
+
+/* The gate within which axles i and the other read the same train speed: the axle gate,
+   both wheels' scale bounds and gate_sigma of their noise and flank errors. *vij: the speed
+   of axle i less the other's, each with its scale estimate [m/s]. */
+static float ins_axle_gate(const ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, float *vij)
+{
+    const ins_params_t *q = &s->prm;
+    const uint32_t j = (ODO_TACHO_MAX - 1U) - i;
+    const git_meas_t *m = &in->axle[i];
+    const git_meas_t *o = &in->axle[j];
+    const float vi = m->v_mps * (1.0f + s->k[i]);
+    const float vj = o->v_mps * (1.0f + s->k[j]);
+    const float vm = (algo_absf(vi) > algo_absf(vj)) ? algo_absf(vi) : algo_absf(vj);
+    *vij = vi - vj;
+    return (((ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * vm)) + (algo_absf(vi) * ins_scale_bound(s, i, tol_d))) +
+            (algo_absf(vj) * ins_scale_bound(s, j, tol_d))) +
+           (q->gate_sigma * (ins_wheel_sigma(q, m) + ins_wheel_sigma(q, o)));
+}
+
 static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
 {
     const git_meas_t *m = &in->axle[i];
     const ins_params_t *q = &s->prm;
     const uint32_t ki = INS_K0 + i;
     bool used = false;
-    bool cand = m->measured && m->fresh && ((m->status & (INS_F_BAD | ODO_SS_TACHO_STANDSTILL)) == 0U);
+    bool cand = ins_axle_usable(m);
     /* The wheel's acceleration against the INS's, while the INS's is one a train can have
        (ODO_CFG_ADHESION_ACCEL_MPS2 and gravity on the steepest gradient). Beyond that it is
        the INS that is wrong (a pitch that drifted: a gyro bias not yet seen at rest, a start
@@ -546,9 +631,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
            within its bound by construction (the tolerance and the estimate, or interval_sigma
            of its balise calibration), as in the interval (a wheel 13 % larger than
            configured, tolerance 16 %, was taken as sliding from the first cycles on) */
-        const float k_box = tol_d + algo_absf(s->k[i]);
-        const float k_cal = q->interval_sigma * algo_sqrt_upper(s->P[ki][ki]);
-        const float k_b = (k_cal < k_box) ? k_cal : k_box;
+        const float k_b = ins_scale_bound(s, i, tol_d);
         const float tol = (in->imu_ok ? (q->gate_sigma * sig) : sig) + (algo_absf(pred) * k_b);
         if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
             (((phase < 0.0f) && ((nu * (float)m->dir) < -tol)) || ((phase > 0.0f) && ((nu * (float)m->dir) > tol))))
@@ -574,22 +657,13 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
             const float d0 = algo_absf(vi0 - (o->v_mps * (1.0f + s->k[j])));
             /* (the fixed and relative axle gate alone first: the rest of the gate, and the
                interval's split, are computed only for two axles that may disagree) */
-            if (o->measured && o->fresh && ((o->status & (INS_F_BAD | ODO_SS_TACHO_STANDSTILL)) == 0U) &&
-                (d0 > (ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * algo_absf(vi0)))))
+            if (ins_axle_usable(o) && (d0 > (ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * algo_absf(vi0)))))
             {
-                const uint32_t kj = INS_K0 + j;
-                const float kj_box = tol_d + algo_absf(s->k[j]);
-                const float kj_cal = q->interval_sigma * algo_sqrt_upper(s->P[kj][kj]);
-                const float kj_b = (kj_cal < kj_box) ? kj_cal : kj_box;
-                const float vi = m->v_mps * (1.0f + s->k[i]);
-                const float vj = o->v_mps * (1.0f + s->k[j]);
-                const float vm = (algo_absf(vi) > algo_absf(vj)) ? algo_absf(vi) : algo_absf(vj);
-                const float gate = ((((ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * vm)) +
-                                      (algo_absf(vi) * k_b)) + (algo_absf(vj) * kj_b)) +
-                                    (q->gate_sigma * (ins_wheel_sigma(q, m) + ins_wheel_sigma(q, o))));
-                const float above = (vi - vj) * (float)m->dir; /* > 0: this wheel reads the faster */
+                float vij;
+                const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
+                const float above = vij * (float)m->dir; /* > 0: this wheel reads the faster */
                 const bool moving = algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2;
-                if ((algo_absf(vi - vj) > gate) &&
+                if ((algo_absf(vij) > gate) &&
                     (!(moving && (((phase < 0.0f) && (above > 0.0f)) || ((phase > 0.0f) && (above < 0.0f))))))
                 {
                     ins_scale_bounds_t sb;
@@ -603,6 +677,44 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
                         *st |= (above > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
                     }
                 }
+            }
+        }
+        /* A wheel that reads beyond its own gate and scale bound from the filter's speed passes
+           the innovation gate only where the filter's interval is too wide to judge it, and,
+           taken, closes that interval around itself. The phase that says which side a wheel
+           can err on is then not the filter's acceleration: its pitch is as uncertain as its
+           speed (a pitch run away to +4.9 m/s^2 made a locked wheel at 0.3 m/s a slipping
+           wheel's credible side against 480 m/s; on a gradient a train braking on locked wheels
+           still accelerates down it: a wheel still at 0 taken against a train rolling back at
+           36 m/s, falsify r000091 of the 240-run search; a filter acceleration below the coast
+           threshold with an emergency brake applied, r000190). The accelerometer itself is:
+           its specific force less the bias is the non-gravitational force per mass, which
+           opposes the motion in a braking (wheels can under-read) and drives it in traction
+           (they can over-read), whatever the gradient. Such a wheel is taken only on the side
+           that force makes credible, beyond the bias's uncertainty (interval_sigma of it) and
+           ODO_CFG_STILL_ACCEL_MPS2 (noise, running resistance), or where the other axle,
+           healthy and turning, reads the same within the axle gate; otherwise the INS
+           dead-reckons, inside its carried report. */
+        if (cand && in->imu_ok && (algo_absf(nu) > tol))
+        {
+            const int32_t force = ins_force_phase(s, in, m->dir);
+            const float over = nu * (float)m->dir; /* > 0: the wheel reads faster than the filter */
+            const bool sided = ((force < 0) && (over > 0.0f)) || ((force > 0) && (over < 0.0f));
+            /* an acceleration no train has (adhesion and the steepest gradient) is the INS's
+               own error (a pitch run away), not a phase: two axles that read the same then
+               carry the speed, as before the filter ran away */
+            bool agree = false;
+            if ((!sided) && (algo_absf(s->a) > (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
+                ins_axle_usable(&in->axle[(ODO_TACHO_MAX - 1U) - i]))
+            {
+                float vij;
+                const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
+                agree = algo_absf(vij) <= gate;
+            }
+            if ((!sided) && (!agree))
+            {
+                cand = false;
+                *st |= (over > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
             }
         }
     }
@@ -1250,18 +1362,27 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     }
 
     /* a braking in which a wheel was refused as sliding, or against the accelerometer, may be
-       one in which the wheels taken slide too (ins_brake_bound); it ends with the braking */
-    if ((!s->measured) || zupt || (!(algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2)) || ((s->a_hold * s->v) >= 0.0f))
+       one in which the wheels taken slide too (ins_brake_bound); it ends with the braking: at
+       rest, or, with an accelerometer, once its specific force drives the train (the filter's
+       acceleration falling under the coast threshold is no end of it: the brake released at
+       mu 0.02 after an emergency brake from 81 m/s, the wheels still re-adhering 18 % low, the
+       filter's pitch off by 0.025 rad made it -0.07 m/s^2 against the true -0.31, and the
+       report closed on a re-adhering wheel, falsify r000025 of seed 15) */
     {
-        s->brake_doubt = false;
-    }
-    else if (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U)
-    {
-        s->brake_doubt = true;
-    }
-    else
-    {
-        /* kept */
+        const bool braking = (algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) && ((s->a_hold * s->v) < 0.0f);
+        const bool brake_may_act = in->imu_ok ? (ins_force_phase(s, in, (s->v < 0.0f) ? -1 : 1) <= 0) : braking;
+        if ((!s->measured) || zupt || (!brake_may_act))
+        {
+            s->brake_doubt = false;
+        }
+        else if (braking && (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U))
+        {
+            s->brake_doubt = true;
+        }
+        else
+        {
+            /* kept */
+        }
     }
 
     /* report */

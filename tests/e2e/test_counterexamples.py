@@ -46,7 +46,11 @@ def test_the_counterexamples_of_issue_15_are_kept():
             "falsify-braking-slide-from-a-start-in-motion",
             "falsify-locked-wheels-slide-down-a-gradient",
             "falsify-locked-wheels-after-refused-wheels",
-            "falsify-trailing-brakes-released-on-a-sliding-train"} <= set(CASES), CASES
+            "falsify-trailing-brakes-released-on-a-sliding-train",
+            "falsify-locked-wheel-taken-in-an-emergency-brake-rolling-back",
+            "falsify-slipping-wheels-taken-under-traction-against-a-roll-back",
+            "falsify-pitch-run-away-at-rest",
+            "falsify-re-adhering-wheel-taken-after-an-emergency-brake"} <= set(CASES), CASES
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -82,6 +86,10 @@ KNOWN_SCMT_SPEED_MISSES: dict[str, str] = {
     # ins_brake_bound; SCMT has no estimator beside it to join)
     "falsify-zupt-narrows-a-dead-reckoned-distance":
         "SCMT takes two axles sliding together from power-up under an emergency brake",
+    # a start in motion under a brake at mu 0.054: both axles slide from the first cycles
+    # (wheels 2.79 m/s, train 3.22 m/s at t = 0.05 s, 1 cycle outside): the same class
+    "falsify-pitch-run-away-at-rest":
+        "SCMT takes two axles sliding together from power-up under a brake",
 }
 
 

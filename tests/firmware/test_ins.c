@@ -1021,9 +1021,110 @@ static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_whee
     assert_true(fabs((double)st.ins.k[1]) <= 0.01 + 1e-6);
 }
 
+/* A start, then 30 s of traction at 0.3 m/s^2 on tachometers whose readings jump threefold from
+   one step to the next (refused from the first edges: the INS dead-reckons, and its speed
+   interval grows wider than any wheel gate), on a gradient of theta (nose up). */
+static void rig_dead_reckon_wide(rig_t *r, double theta)
+{
+    static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
+    rig_init(r, 0.92, 0.92f, 0.01f);
+    r->theta = theta;
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(r, 0.3, JUMP[k & 1]);
+    }
+    assert_true((ins_rep(r)->mode & ODO_MODE_DEAD_RECKONING) != 0U);
+    assert_true((ins_rep(r)->v_max_mps - ins_rep(r)->v_min_mps) > 4.0f);
+    assert_true(r->speed_contained);
+}
+
+/* Requirement: the speed interval contains the truth in every cycle (firmware.md, outputs):
+   wheels that slide together are not taken against an interval too wide to judge them because
+   the train's acceleration looks like a coast. After 30 s of dead reckoning, on a 20 permille
+   down gradient, a brake holds the train's speed (gravity's pull and the brake force balance:
+   the acceleration is 0, the accelerometer reads the brake's -0.196 m/s^2) while both axles
+   slide at 70 % of the train's speed. Before the fix the filter's acceleration (below the
+   coast threshold) gave no phase, the wheels passed the innovation gate of the wide interval,
+   and the interval closed around them (falsify runs r000087, r000190 and r000224 of the
+   240-run search: a locked or sliding wheel taken at 0-4 m/s against a train at 16-62 m/s). */
+static void test_ins_wheels_sliding_together_under_a_brake_that_holds_the_speed_are_not_taken_against_a_wide_interval(void **s)
+{
+    static rig_t r;
+    static const double SLIDE[2] = {0.7, 0.7};
+    (void)s;
+    rig_dead_reckon_wide(&r, -0.02);
+    for (int k = 0; k < 1000; k++)
+    {
+        rig_cycle(&r, 0.0, SLIDE);
+        assert_true((ins_rep(&r)->mode & (ODO_MODE_TACHO0_USED | ODO_MODE_TACHO1_USED)) == 0U);
+    }
+    assert_true(r.speed_contained);
+    assert_true(r.contained);
+}
+
+/* Requirement: as above, when the train accelerates down a gradient steeper than its braking:
+   the accelerometer's specific force (the brake, opposing the motion) says the wheels can
+   under-read, whatever the acceleration's sign. After 30 s of dead reckoning, on a 40 permille
+   down gradient, a brake of 0.2 m/s^2 leaves the train accelerating at +0.19 m/s^2 while both
+   axles slide at 50 %. Before the fix the positive acceleration made it traction, in which
+   only an over-reading wheel is refused, and the sliding wheels were taken (falsify runs
+   r000091 and r000095: a wheel still at 0 taken against a train rolling back at 36 m/s down
+   the gradient, its brake applied). */
+static void test_ins_wheels_sliding_while_the_train_accelerates_down_a_gradient_are_not_taken_against_a_wide_interval(void **s)
+{
+    static rig_t r;
+    static const double SLIDE[2] = {0.5, 0.5};
+    (void)s;
+    rig_dead_reckon_wide(&r, -0.04);
+    for (int k = 0; k < 1000; k++)
+    {
+        rig_cycle(&r, (9.80665 * sin(0.04)) - 0.2, SLIDE);
+        assert_true((ins_rep(&r)->mode & (ODO_MODE_TACHO0_USED | ODO_MODE_TACHO1_USED)) == 0U);
+    }
+    assert_true(r.speed_contained);
+    assert_true(r.contained);
+}
+
+/* Requirement: the speed interval contains the truth in every cycle with a gyro whose bias is
+   not seen at rest before the train moves (a start in motion): the pitch the gyro integrates
+   is the filter's, but no rail vehicle pitches beyond the steepest gradient and its carbody's
+   pitch. A start at 5 m/s braking at 0.25 m/s^2 with a pitch-rate bias of 0.03 rad/s (the
+   filter's own prior sigma) on tachometers refused from the first edges (readings jumping
+   threefold from step to step): the train stops after 20 s and stays 10 s at rest, then
+   pulls away at 0.2 m/s^2 on adhering wheels. Before the fix the pitch ran to 0.9 rad, the
+   acceleration to -8 m/s^2 at rest, and when the adhering wheels were taken the interval was
+   carried off the truth within the next cycles (falsify run r000121 of the 240-run search). */
+static void test_ins_speed_interval_holds_after_a_pitch_run_away_from_a_start_in_motion(void **s)
+{
+    static rig_t r;
+    static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
+    (void)s;
+    rig_init(&r, 0.92, 0.92f, 0.01f);
+    r.gyro_bias[1] = 0.03;
+    r.v = 5.0;
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, -0.25, (k < 100) ? ADHERE : JUMP[k & 1]);
+    }
+    assert_true(r.v == 0.0);
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(&r, 0.2, ADHERE);
+    }
+    assert_true(r.speed_contained);
+    assert_true(r.contained);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_ins_speed_interval_holds_after_a_pitch_run_away_from_a_start_in_motion),
+        cmocka_unit_test(test_ins_wheels_sliding_together_under_a_brake_that_holds_the_speed_are_not_taken_against_a_wide_interval),
+        cmocka_unit_test(test_ins_wheels_sliding_while_the_train_accelerates_down_a_gradient_are_not_taken_against_a_wide_interval),
         cmocka_unit_test(test_ins_speed_interval_holds_while_the_carbody_moves_on_its_suspension_over_still_wheels),
         cmocka_unit_test(test_ins_locked_wheels_on_a_train_sliding_to_rest_are_not_rest),
         cmocka_unit_test(test_ins_locked_wheels_sliding_down_a_gradient_are_not_rest_while_the_train_slides),
