@@ -1370,18 +1370,16 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
        report closed on a re-adhering wheel, falsify r000025 of seed 15) */
     {
         const bool braking = (algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) && ((s->a_hold * s->v) < 0.0f);
-        const bool brake_may_act = in->imu_ok ? (ins_force_phase(s, in, (s->v < 0.0f) ? -1 : 1) <= 0) : braking;
-        if ((!s->measured) || zupt || (!brake_may_act))
+        const bool doubt = s->brake_doubt ||
+                           (braking && (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U));
+        if ((!s->measured) || zupt || (!doubt))
         {
             s->brake_doubt = false;
         }
-        else if (braking && (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U))
-        {
-            s->brake_doubt = true;
-        }
         else
         {
-            /* kept */
+            /* (the force's phase only where there is a doubt to end) */
+            s->brake_doubt = in->imu_ok ? (ins_force_phase(s, in, (s->v < 0.0f) ? -1 : 1) <= 0) : braking;
         }
     }
 
