@@ -6,6 +6,9 @@
 
 set(ODO_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/odo.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/odo_axles.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/odo_report.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/odo_frames.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/odo_params.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/git.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/e2e.c

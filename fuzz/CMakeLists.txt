@@ -40,7 +40,8 @@ target_compile_options(odosil_lcmtypes_c PRIVATE ${FUZZ_SAN} -fno-sanitize=nonnu
 
 # The firmware core with the flags of the product build that matter for its numbers.
 add_library(fz_odo_core STATIC
-  ${FW}/src/odo.c ${FW}/src/odo_params.c ${FW}/src/git.c ${FW}/src/e2e.c
+  ${FW}/src/odo.c ${FW}/src/odo_axles.c ${FW}/src/odo_report.c ${FW}/src/odo_frames.c
+  ${FW}/src/odo_params.c ${FW}/src/git.c ${FW}/src/e2e.c
   ${FW}/src/canrx.c ${FW}/src/scmt.c ${FW}/src/ins.c ${FW}/src/ins_unaided.c ${FW}/src/algo.c)
 target_include_directories(fz_odo_core PUBLIC ${FW}/include ${FW}/config ${FW}/src)
 target_compile_options(fz_odo_core PRIVATE -std=c99 -ffp-contract=off ${FUZZ_SAN})

@@ -33,10 +33,10 @@ CAN_ID_COPIES = [
     ("firmware/src/canrx.h", "CANRX_ID_RADAR_SPEED", "RADAR_SPEED"),
     ("firmware/src/canrx.h", "CANRX_ID_BTM_BALISE", "BTM_BALISE"),
     ("firmware/src/canrx.h", "CANRX_ID_GNSS_PVT", "GNSS_PVT"),
-    ("firmware/src/odo.c", "ODO_ID_REPORT_A", "ODO_REPORT_A"),
-    ("firmware/src/odo.c", "ODO_ID_REPORT_B", "ODO_REPORT_B"),
-    ("firmware/src/odo.c", "ODO_ID_REPORT_C", "ODO_REPORT_C"),
-    ("firmware/src/odo.c", "ODO_ID_DIAG", "ODO_DIAG"),
+    ("firmware/src/odo_frames.h", "ODO_ID_REPORT_A", "ODO_REPORT_A"),
+    ("firmware/src/odo_frames.h", "ODO_ID_REPORT_B", "ODO_REPORT_B"),
+    ("firmware/src/odo_frames.h", "ODO_ID_REPORT_C", "ODO_REPORT_C"),
+    ("firmware/src/odo_frames.h", "ODO_ID_DIAG", "ODO_DIAG"),
 ]
 
 
