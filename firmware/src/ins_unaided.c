@@ -20,11 +20,11 @@ void ins_unaided_bound(odo_state_t *st, bool accel_ok, const odo_report_t *b, od
 {
     if (accel_ok)
     {
-        st->kin_valid = true;
-        st->kin_dmin_um = rep->d_min_um;
-        st->kin_dmax_um = rep->d_max_um;
-        st->kin_vmin = rep->v_min_mps;
-        st->kin_vmax = rep->v_max_mps;
+        st->internal.kin_valid = true;
+        st->internal.kin_dmin_um = rep->d_min_um;
+        st->internal.kin_dmax_um = rep->d_max_um;
+        st->internal.kin_vmin = rep->v_min_mps;
+        st->internal.kin_vmax = rep->v_max_mps;
     }
     else
     {
@@ -33,44 +33,44 @@ void ins_unaided_bound(odo_state_t *st, bool accel_ok, const odo_report_t *b, od
         int64_t hi = algo_max64(b->d_max_um, rep->d_max_um);
         float vlo = algo_minf(b->v_min_mps, rep->v_min_mps);
         float vhi = algo_maxf(b->v_max_mps, rep->v_max_mps);
-        if (st->kin_valid)
+        if (st->internal.kin_valid)
         {
-            st->kin_vmin -= ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
-            st->kin_vmax += ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
+            st->internal.kin_vmin -= ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
+            st->internal.kin_vmax += ODO_CFG_ADHESION_ACCEL_MPS2 * dt;
             /* the end-of-step speed bounds are the extremes over the step; rounded outwards */
-            const float lo_um = (st->kin_vmin * dt) * 1.0e6f;
-            const float hi_um = (st->kin_vmax * dt) * 1.0e6f;
+            const float lo_um = (st->internal.kin_vmin * dt) * 1.0e6f;
+            const float hi_um = (st->internal.kin_vmax * dt) * 1.0e6f;
             if (lo_um >= 0.0f)
             {
-                st->kin_dmin_um += (int64_t)lo_um;
+                st->internal.kin_dmin_um += (int64_t)lo_um;
             }
             else
             {
-                st->kin_dmin_um -= algo_ceil_um(-st->kin_vmin * dt);
+                st->internal.kin_dmin_um -= algo_ceil_um(-st->internal.kin_vmin * dt);
             }
             if (hi_um >= 0.0f)
             {
-                st->kin_dmax_um += algo_ceil_um(st->kin_vmax * dt);
+                st->internal.kin_dmax_um += algo_ceil_um(st->internal.kin_vmax * dt);
             }
             else
             {
-                st->kin_dmax_um -= (int64_t)(-hi_um);
+                st->internal.kin_dmax_um -= (int64_t)(-hi_um);
             }
-            if ((st->kin_dmin_um <= hi) && (st->kin_dmax_um >= lo))
+            if ((st->internal.kin_dmin_um <= hi) && (st->internal.kin_dmax_um >= lo))
             {
-                lo = algo_max64(lo, st->kin_dmin_um);
-                hi = algo_min64(hi, st->kin_dmax_um);
+                lo = algo_max64(lo, st->internal.kin_dmin_um);
+                hi = algo_min64(hi, st->internal.kin_dmax_um);
             }
             else
             {
-                lo = algo_min64(lo, st->kin_dmin_um);
-                hi = algo_max64(hi, st->kin_dmax_um);
+                lo = algo_min64(lo, st->internal.kin_dmin_um);
+                hi = algo_max64(hi, st->internal.kin_dmax_um);
             }
             /* the speed: K alone. SCMT's speed interval is no bound here: without an
                accelerometer it follows a joint slide that builds within the adhesion bound too
                (fault campaign, can-lost-severe mu 0.08: 0.927 speed containment) */
-            vlo = st->kin_vmin;
-            vhi = st->kin_vmax;
+            vlo = st->internal.kin_vmin;
+            vhi = st->internal.kin_vmax;
         }
         rep->d_min_um = algo_min64(lo, rep->d_est_um);
         rep->d_max_um = algo_max64(hi, rep->d_est_um);

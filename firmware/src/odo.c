@@ -19,6 +19,7 @@
 
 odo_status_t odo_init(odo_state_t *st, const odo_params_t *params)
 {
+    odo_internal_t *c;
     odo_status_t rc;
     uint32_t i;
     uint32_t now;
@@ -26,13 +27,14 @@ odo_status_t odo_init(odo_state_t *st, const odo_params_t *params)
     {
         return ODO_E_NULL;
     }
-    st->init_magic = 0U;
+    c = &st->internal;
+    c->init_magic = 0U;
     rc = odo_params_check(params);
     if (rc != ODO_OK)
     {
         return rc;
     }
-    st->params = *params;
+    c->params = *params;
     now = odo_hal_timer_us();
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
@@ -42,46 +44,46 @@ odo_status_t odo_init(odo_state_t *st, const odo_params_t *params)
         {
             return ODO_E_HAL;
         }
-        rc = git_init(&st->git[i], &params->tacho[i], &cap, now);
+        rc = git_init(&c->git[i], &params->tacho[i], &cap, now);
         if (rc != ODO_OK)
         {
             return rc;
         }
     }
-    rc = canrx_init(&st->canrx);
+    rc = canrx_init(&c->canrx);
     if (rc != ODO_OK)
     {
         return rc;
     }
-    rc = scmt_init(&st->scmt);
+    rc = scmt_init(&c->scmt);
     if (rc != ODO_OK)
     {
         return rc;
     }
-    rc = ins_init(&st->ins, params, NULL);
+    rc = ins_init(&c->ins, params, NULL);
     if (rc != ODO_OK)
     {
         return rc;
     }
-    odo_frames_init(st->tx_counter);
-    st->tacho_dead[0] = false;
-    st->tacho_dead[1] = false;
-    st->kin_valid = false;
-    st->kin_dmin_um = 0;
-    st->kin_dmax_um = 0;
-    st->kin_vmin = 0.0f;
-    st->kin_vmax = 0.0f;
-    st->prev_timer_us = now;
-    st->init_magic = ODO_INIT_MAGIC;
+    odo_frames_init(c->tx_counter);
+    c->tacho_dead[0] = false;
+    c->tacho_dead[1] = false;
+    c->kin_valid = false;
+    c->kin_dmin_um = 0;
+    c->kin_dmax_um = 0;
+    c->kin_vmin = 0.0f;
+    c->kin_vmax = 0.0f;
+    c->prev_timer_us = now;
+    c->init_magic = ODO_INIT_MAGIC;
     return ODO_OK;
 }
 
-static odo_status_t odo_read_can(odo_state_t *st, uint32_t now, uint32_t *ss)
+static odo_status_t odo_read_can(odo_internal_t *c, uint32_t now, uint32_t *ss)
 {
     odo_status_t rc = ODO_OK;
     bool done = false;
     uint32_t n;
-    (void)canrx_begin_step(&st->canrx);
+    (void)canrx_begin_step(&c->canrx);
     for (n = 0U; (n < ODO_CFG_CAN_RX_MAX_PER_STEP) && (!done); n++)
     {
         odo_hal_can_frame_t f;
@@ -97,7 +99,7 @@ static odo_status_t odo_read_can(odo_state_t *st, uint32_t now, uint32_t *ss)
         }
         else
         {
-            (void)canrx_frame(&st->canrx, &f, now);
+            (void)canrx_frame(&c->canrx, &f, now);
         }
     }
     if (!done)
@@ -109,10 +111,10 @@ static odo_status_t odo_read_can(odo_state_t *st, uint32_t now, uint32_t *ss)
 
 /* The step's period from the timer: ODO_E_TIMING (and ODO_SS_TIMING) when it is zero or above
    ODO_CFG_MAX_STEP_US; the algorithms then see 1 us, or at most ODO_CFG_MAX_STEP_US. */
-static uint32_t odo_period(odo_state_t *st, uint32_t now, odo_status_t *rc, uint32_t *ss)
+static uint32_t odo_period(odo_internal_t *c, uint32_t now, odo_status_t *rc, uint32_t *ss)
 {
-    uint32_t dt = now - st->prev_timer_us; /* wrap-safe */
-    st->prev_timer_us = now;
+    uint32_t dt = now - c->prev_timer_us; /* wrap-safe */
+    c->prev_timer_us = now;
     if ((dt == 0U) || (dt > ODO_CFG_MAX_STEP_US))
     {
         *rc = ODO_E_TIMING;
@@ -133,7 +135,7 @@ static uint32_t odo_period(odo_state_t *st, uint32_t now, odo_status_t *rc, uint
 
 /* Each axle's registers to its measurement; ODO_E_HAL when one could not be read or was
    refused (rc kept if already set), the dead tachometers marked. */
-static odo_status_t odo_read_axles(odo_state_t *st, uint32_t now, uint32_t dt, git_meas_t axle[ODO_TACHO_MAX],
+static odo_status_t odo_read_axles(odo_internal_t *c, uint32_t now, uint32_t dt, git_meas_t axle[ODO_TACHO_MAX],
                                    odo_status_t rc)
 {
     odo_status_t out = rc;
@@ -144,41 +146,41 @@ static odo_status_t odo_read_axles(odo_state_t *st, uint32_t now, uint32_t dt, g
         odo_status_t r = odo_hal_capture_read(i, &cap);
         if (r == ODO_OK)
         {
-            r = git_update(&st->git[i], &cap, now, dt, &axle[i]);
+            r = git_update(&c->git[i], &cap, now, dt, &axle[i]);
         }
         if (r != ODO_OK)
         {
-            odo_axles_unread(&st->git[i], &axle[i]);
+            odo_axles_unread(&c->git[i], &axle[i]);
             if (out == ODO_OK)
             {
                 out = ODO_E_HAL;
             }
         }
     }
-    odo_axles_dead(st->tacho_dead, st->git, axle);
+    odo_axles_dead(c->tacho_dead, c->git, axle);
     return out;
 }
 
 /* The INS/GIT step's inputs: the axles as SCMT had them, the receiver's IMU, balise and radar. */
-static void odo_ins_input(const odo_state_t *st, const scmt_input_t *in, uint32_t now, const odo_output_t *out,
+static void odo_ins_input(const odo_internal_t *c, const scmt_input_t *in, uint32_t now, const odo_output_t *out,
                           ins_input_t *ins_in)
 {
     uint32_t i;
     ins_in->axle[0] = in->axle[0];
     ins_in->axle[1] = in->axle[1];
     ins_in->imu_ok = in->imu_ok;
-    ins_in->gyro_ok = in->imu_ok && st->canrx.have_gyro;
+    ins_in->gyro_ok = in->imu_ok && c->canrx.have_gyro;
     for (i = 0U; i < 3U; i++)
     {
-        ins_in->f_mps2[i] = st->canrx.accel_mps2[i];
-        ins_in->w_rps[i] = st->canrx.gyro_rps[i];
+        ins_in->f_mps2[i] = c->canrx.accel_mps2[i];
+        ins_in->w_rps[i] = c->canrx.gyro_rps[i];
     }
     ins_in->imu_age_us = in->imu_age_us;
-    ins_in->balise = &st->canrx.balise;
-    ins_in->balise_age_us = now - st->canrx.balise.rx_us;
-    ins_in->radar_ok = st->canrx.radar_pending;
-    ins_in->radar_v_mps = st->canrx.radar_v_mps;
-    ins_in->radar_age_us = now - st->canrx.radar_rx_us;
+    ins_in->balise = &c->canrx.balise;
+    ins_in->balise_age_us = now - c->canrx.balise.rx_us;
+    ins_in->radar_ok = c->canrx.radar_pending;
+    ins_in->radar_v_mps = c->canrx.radar_v_mps;
+    ins_in->radar_age_us = now - c->canrx.radar_rx_us;
     ins_in->dt_us = in->dt_us;
     ins_in->brake_bound = odo_report_scmt_if_good(&out->report[ODO_ALGO_SCMT], NULL);
 }
@@ -194,39 +196,41 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
     uint32_t dt;
     bool accel_ok = false;
     odo_report_t *rep;
+    odo_internal_t *c;
     if ((st == NULL) || (out == NULL))
     {
         return ODO_E_NULL;
     }
-    if (st->init_magic != ODO_INIT_MAGIC)
+    c = &st->internal;
+    if (c->init_magic != ODO_INIT_MAGIC)
     {
         return ODO_E_NOT_INIT;
     }
     now = odo_hal_timer_us();
-    dt = odo_period(st, now, &rc, &ss);
-    rc = odo_read_axles(st, now, dt, in.axle, rc);
+    dt = odo_period(c, now, &rc, &ss);
+    rc = odo_read_axles(c, now, dt, in.axle, rc);
     /* the bus is read in every case: balise fixes come on it too */
-    r = odo_read_can(st, now, &ss);
+    r = odo_read_can(c, now, &ss);
     rc = (rc == ODO_OK) ? r : rc;
-    (void)canrx_end_step(&st->canrx, now, &accel_ok);
-    ss |= odo_report_bus_status(st->params.imu.present != 0U, st->canrx.status, &accel_ok);
+    (void)canrx_end_step(&c->canrx, now, &accel_ok);
+    ss |= odo_report_bus_status(c->params.imu.present != 0U, c->canrx.status, &accel_ok);
     in.imu_ok = accel_ok;
-    in.accel_x_mps2 = st->canrx.accel_mps2[0];
-    in.imu_age_us = now - st->canrx.last_accel_us;
+    in.accel_x_mps2 = c->canrx.accel_mps2[0];
+    in.imu_age_us = now - c->canrx.last_accel_us;
     in.dt_us = dt;
 
     rep = &out->report[ODO_ALGO_SCMT];
     odo_report_clear(rep, ODO_OK, now);
-    r = scmt_step(&st->scmt, &st->params, &in, rep);
+    r = scmt_step(&c->scmt, &c->params, &in, rep);
     rc = (rc == ODO_OK) ? r : rc;
     odo_report_scmt_done(rep, rc, ss);
-    r = odo_frames_transmit(st->tx_counter, rep, (uint32_t)ODO_ALGO_SCMT);
+    r = odo_frames_transmit(c->tx_counter, rep, (uint32_t)ODO_ALGO_SCMT);
     rc = odo_report_tx_done(rep, r, rc);
 
-    odo_ins_input(st, &in, now, out, &ins_in);
+    odo_ins_input(c, &in, now, out, &ins_in);
     rep = &out->report[ODO_ALGO_INS_GIT];
     odo_report_clear(rep, ODO_OK, now);
-    r = ins_step(&st->ins, &st->params, &ins_in, rep);
+    r = ins_step(&c->ins, &c->params, &ins_in, rep);
     if (r == ODO_OK)
     {
         ins_unaided_bound(st, accel_ok, odo_report_scmt_if_good(&out->report[ODO_ALGO_SCMT], rep), rep, dt);
@@ -234,6 +238,16 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
     rep->status = odo_report_ins_status(r, rc);
     rc = (rc == ODO_OK) ? r : rc;
     rep->sensor_status |= ss;
-    r = odo_frames_transmit(st->tx_counter, rep, (uint32_t)ODO_ALGO_INS_GIT);
+    r = odo_frames_transmit(c->tx_counter, rep, (uint32_t)ODO_ALGO_INS_GIT);
     return odo_report_tx_done(rep, r, rc);
+}
+
+uint32_t odo_ins_balises(const odo_state_t *st)
+{
+    uint32_t n = 0U;
+    if ((st != NULL) && (st->internal.init_magic == ODO_INIT_MAGIC))
+    {
+        n = st->internal.ins.balises;
+    }
+    return n;
 }

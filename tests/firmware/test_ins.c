@@ -1,6 +1,9 @@
 /* Requirements: INS/GIT fusion (firmware.md, algorithm 2), through odo_step with synthetic
  * pulse trains, IMU frames and BTM_BALISE frames generated from closed-form kinematics
- * (constant acceleration within each cycle: s = s0 + v0 t + a t^2 / 2). */
+ * (constant acceleration within each cycle: s = s0 + v0 t + a t^2 / 2). White-box where a
+ * filter state is checked (pitch, scales, biases, covariance): those tests read the INS's own
+ * state in st.internal.ins, as the core's unit tests may and no caller does; the balises taken
+ * are read through the public accessor odo_ins_balises(). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -208,7 +211,7 @@ static void test_ins_removes_g_sin_theta_on_a_gradient(void **s)
     }
     /* the accelerometer reads a + g sin(theta) = 0.645 m/s^2; the filter reports a */
     assert_float_equal(ins_rep(&r)->a_mps2, 0.4, 0.03);
-    assert_float_equal(st.ins.pitch, theta, 0.003);
+    assert_float_equal(st.internal.ins.pitch, theta, 0.003);
     for (int k = 0; k < 1500; k++) /* cruise: a = 0, f_x = g sin(theta) */
     {
         rig_cycle(&r, 0.0, ADHERE);
@@ -280,10 +283,10 @@ static void test_ins_two_balises_calibrate_wheel_diameter_to_0_2_percent(void **
         rig_cycle(&r, 0.0, ADHERE);
     }
     rig_cycle(&r, 0.0, ADHERE);
-    assert_int_equal(st.ins.balises, 2U);
+    assert_int_equal(odo_ins_balises(&st), 2U);
     for (int i = 0; i < 2; i++)
     {
-        const double d_est = 0.92 * (1.0 + (double)st.ins.k[i]);
+        const double d_est = 0.92 * (1.0 + (double)st.internal.ins.k[i]);
         assert_float_equal(d_est, 0.88, 0.002 * 0.88);
     }
     /* and the speed follows the calibrated diameter */
@@ -304,9 +307,9 @@ static void test_ins_estimates_gyro_bias_at_standstill(void **s)
         rig_cycle(&r, 0.0, ADHERE);
     }
     /* at rest the gyro reads its bias (quantised to 1e-4 rad/s) */
-    assert_float_equal(st.ins.gyro_bias_rps[1], 0.02, 2e-4);
-    assert_float_equal(st.ins.gyro_bias_rps[0], -0.012, 2e-4);
-    assert_float_equal(st.ins.gyro_bias_rps[2], 0.007, 2e-4);
+    assert_float_equal(st.internal.ins.gyro_bias_rps[1], 0.02, 2e-4);
+    assert_float_equal(st.internal.ins.gyro_bias_rps[0], -0.012, 2e-4);
+    assert_float_equal(st.internal.ins.gyro_bias_rps[2], 0.007, 2e-4);
     /* then 60 s of motion on a level track: the pitch (hence g sin(theta)) stays put */
     for (int k = 0; k < 2000; k++)
     {
@@ -316,7 +319,7 @@ static void test_ins_estimates_gyro_bias_at_standstill(void **s)
     {
         rig_cycle(&r, 0.0, ADHERE);
     }
-    assert_float_equal(st.ins.pitch, 0.0, 0.002);
+    assert_float_equal(st.internal.ins.pitch, 0.0, 0.002);
     assert_float_equal(ins_rep(&r)->a_mps2, 0.0, 0.03);
     assert_true(r.contained);
 }
@@ -403,7 +406,7 @@ static void test_ins_radar_carries_the_speed_when_both_axles_slide(void **s)
     {
         rig_cycle(&r, 0.0, ADHERE);
     }
-    assert_float_equal(st.ins.k_radar, 0.01, 0.004);
+    assert_float_equal(st.internal.ins.k_radar, 0.01, 0.004);
     r.accel_bias = 0.05;
     for (int k = 0; k < 1500; k++) /* 15 s at -1.2 m/s^2, both axles sliding */
     {
@@ -450,7 +453,7 @@ static void test_ins_radar_over_a_poor_surface_is_not_used(void **s)
             assert_true(ins_rep(&r)->sensor_status & ODO_SS_RADAR_NOT_USED);
         }
     }
-    assert_float_equal(st.ins.k_radar, 0.0, 0.0);
+    assert_float_equal(st.internal.ins.k_radar, 0.0, 0.0);
     assert_true(r.contained);
     assert_true(r.speed_contained);
 }
@@ -599,7 +602,7 @@ static void test_ins_interval_holds_through_traction_creep_after_a_balise_pair(v
     {
         rig_cycle(&r, 0.0, CRUISE);
     }
-    assert_int_equal(st.ins.balises, 2U);
+    assert_int_equal(odo_ins_balises(&st), 2U);
     assert_true(r.contained);
     for (k = 0; k < 6000; k++) /* traction again, 20 to 35 m/s (1650 m) */
     {
@@ -702,10 +705,10 @@ static void test_ins_covariance_stays_symmetric_with_positive_diagonal(void **s)
     }
     for (uint32_t i = 0U; i < INS_N; i++)
     {
-        assert_true(st.ins.P[i][i] > 0.0f);
+        assert_true(st.internal.ins.P[i][i] > 0.0f);
         for (uint32_t j = 0U; j < INS_N; j++)
         {
-            assert_true(st.ins.P[i][j] == st.ins.P[j][i]);
+            assert_true(st.internal.ins.P[i][j] == st.internal.ins.P[j][i]);
         }
     }
     assert_true(r.contained);
@@ -1017,8 +1020,8 @@ static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_whee
     }
     assert_true(r.contained);
     assert_true(r.speed_contained);
-    assert_true(fabs((double)st.ins.k[0]) <= 0.01 + 1e-6);
-    assert_true(fabs((double)st.ins.k[1]) <= 0.01 + 1e-6);
+    assert_true(fabs((double)st.internal.ins.k[0]) <= 0.01 + 1e-6);
+    assert_true(fabs((double)st.internal.ins.k[1]) <= 0.01 + 1e-6);
 }
 
 int main(void)

@@ -1,4 +1,5 @@
-/* Requirements: odo_init/odo_step contract, report frames per the DBC with E2E. */
+/* Requirements: odo_init/odo_step contract, report frames per the DBC with E2E, the state
+ * accessors (odo.h). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -54,6 +55,26 @@ static void test_odo_step_reports_every_algorithm(void **s)
     assert_true(o.report[ODO_ALGO_INS_GIT].sensor_status & ODO_SS_IMU_NOT_PRESENT);
     /* first cycle at power-up: no speed measured yet */
     assert_true(o.report[ODO_ALGO_INS_GIT].mode & ODO_MODE_NO_MOTION_DATA);
+}
+
+/* odo_ins_balises: 0 for NULL, for a state odo_init() refused, and before any balise (the
+   count after balises: test_ins.c, test_ins_two_balises_calibrate_wheel_diameter_to_0_2_percent). */
+static void test_odo_ins_balises_is_0_without_an_accepted_state_or_a_balise(void **s)
+{
+    odo_params_t p;
+    odo_output_t o;
+    (void)s;
+    fake_reset();
+    fake_default_params(&p, 0U);
+    assert_int_equal(odo_ins_balises(NULL), 0U);
+    p.crc32 ^= 1U;
+    assert_int_equal(odo_init(&st, &p), ODO_E_PARAM_CRC);
+    assert_int_equal(odo_ins_balises(&st), 0U);
+    p.crc32 ^= 1U;
+    assert_int_equal(odo_init(&st, &p), ODO_OK);
+    fake.timer_us = 10000U;
+    assert_int_equal(odo_step(&st, &o), ODO_OK);
+    assert_int_equal(odo_ins_balises(&st), 0U);
 }
 
 static void test_odo_step_transmits_report_frames_with_crc_and_counter(void **s)
@@ -291,6 +312,7 @@ int main(void)
         cmocka_unit_test(test_odo_init_rejects_null_and_bad_params),
         cmocka_unit_test(test_odo_init_fails_when_capture_unreadable),
         cmocka_unit_test(test_odo_step_reports_every_algorithm),
+        cmocka_unit_test(test_odo_ins_balises_is_0_without_an_accepted_state_or_a_balise),
         cmocka_unit_test(test_odo_step_transmits_report_frames_with_crc_and_counter),
         cmocka_unit_test(test_odo_step_reports_tx_failure),
         cmocka_unit_test(test_odo_step_flags_zero_and_too_long_periods),

@@ -171,7 +171,12 @@ typedef struct
     odo_report_t report[ODO_ALGO_COUNT];
 } odo_output_t;
 
-/* ---- internal state (caller-allocated; fields are private to the core) ---- */
+/* ---- INTERNAL: the core's own types and the layout of its state ------------------------------
+ * Everything from here to "end of INTERNAL" is internal to the core (libcanard-style: marked,
+ * not hidden). It is in the public header only so that a caller can allocate odo_state_t
+ * statically, without a heap, and so that the core's modules share one definition. No caller
+ * may read or write any of these types' fields or rely on their layout, which changes without
+ * notice; what a caller may read is given by the accessors at the end (odo_ins_balises()). */
 
 #define ODO_GIT_HIST 8U /**< speed history per axle (cycles) for the wheel acceleration */
 
@@ -405,7 +410,7 @@ typedef struct
     uint32_t status;
 } scmt_state_t;
 
-/** Complete firmware state. Allocate it (statically), then odo_init() it. */
+/** The core's own state (odo.c and its modules). INTERNAL. */
 typedef struct
 {
     odo_params_t  params;        /**< copy of the accepted parameters */
@@ -414,14 +419,24 @@ typedef struct
     scmt_state_t  scmt;
     ins_state_t   ins;
     uint32_t      prev_timer_us;
-    bool          tacho_dead[ODO_TACHO_MAX]; /**< declared dead (odo.c), until its next edge */
-    uint8_t       tx_counter[4]; /**< alive counters of ODO_REPORT_A/B/C and ODO_DIAG */
+    bool          tacho_dead[ODO_TACHO_MAX]; /**< declared dead (odo_axles.c), until its next edge */
+    uint8_t       tx_counter[4]; /**< alive counters of ODO_REPORT_A/B/C and ODO_DIAG (odo_frames.c) */
     bool          kin_valid;     /**< kin_* started from the INS interval of a step with an accelerometer */
-    int64_t       kin_dmin_um;   /**< kinematic bound of the INS without accelerometer (odo.c) [um] */
+    int64_t       kin_dmin_um;   /**< kinematic bound of the INS without accelerometer (ins_unaided.c) [um] */
     int64_t       kin_dmax_um;
     float         kin_vmin;      /**< [m/s] */
     float         kin_vmax;
     uint32_t      init_magic;    /**< ODO_INIT_MAGIC once odo_init() succeeded */
+} odo_internal_t;
+
+/* ---- end of INTERNAL ---------------------------------------------------------------------- */
+
+/** Complete firmware state. Allocate it (statically), then odo_init() it. Its one member is
+    the core's: no caller may read or write anything in `internal` (see "INTERNAL" above);
+    odo_ins_balises() reads what a caller may. */
+typedef struct
+{
+    odo_internal_t internal; /**< INTERNAL to the core: no caller may read or write it */
 } odo_state_t;
 
 /**
@@ -450,6 +465,15 @@ odo_status_t odo_init(odo_state_t *st, const odo_params_t *params);
  * cases but ODO_E_NULL and ODO_E_NOT_INIT).
  */
 odo_status_t odo_step(odo_state_t *st, odo_output_t *out);
+
+/* ---- accessors: what a caller may read of the state ---- */
+
+/**
+ * Balise fixes INS/GIT has taken since odo_init() (each sets the filter's reference, whether
+ * it agreed with the filter or not). Cannot fail; 0 for NULL or a state odo_init() did not
+ * accept.
+ */
+uint32_t odo_ins_balises(const odo_state_t *st);
 
 #ifdef __cplusplus
 }

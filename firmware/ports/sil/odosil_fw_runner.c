@@ -39,7 +39,7 @@ static void planted_defect(const odo_state_t *st, odo_output_t *o)
 {
     odo_report_t *r = &o->report[ODO_ALGO_INS_GIT];
     const float v = (r->v_est_mps < 0.0f) ? -r->v_est_mps : r->v_est_mps;
-    if (st->ins.have_ref && (v > 60.0f))
+    if ((odo_ins_balises(st) > 0U) && (v > 60.0f)) /* the INS has its balise reference */
     {
         r->d_min_um = r->d_est_um - 1000;
         r->d_max_um = r->d_est_um + 1000;
