@@ -245,178 +245,179 @@ static bool git_registers_plausible(const git_state_t *g, const odo_hal_capture_
     return ok;
 }
 
-odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t now_us, uint32_t dt_us, git_meas_t *m)
+/* The register differences since the previous step (the counters resynchronised to the
+   registers): edges on each channel, and the signed quadrature count. */
+static void git_deltas(git_state_t *g, const odo_hal_capture_t *cap, uint32_t *d_a, uint32_t *d_b, int32_t *d_quad)
 {
-    uint32_t d_a;
-    uint32_t d_b;
-    int32_t d_quad;
-    int32_t n;
-    int64_t wheel_um;
-    const float len = (g != NULL) ? g->edge_length_m : 0.0f;
-    if ((g == NULL) || (cap == NULL) || (m == NULL))
-    {
-        return ODO_E_NULL;
-    }
-    m->status = 0U;
-    d_a = cap->edge_count[0] - g->prev_count[0];
-    d_b = cap->edge_count[1] - g->prev_count[1];
+    *d_a = cap->edge_count[0] - g->prev_count[0];
+    *d_b = cap->edge_count[1] - g->prev_count[1];
     {
         /* modulo-2^32 difference read as two's complement: +-2^31 edges per step at most */
         const uint32_t dq = cap->quad_count - g->prev_quad;
-        d_quad = (int32_t)dq;
+        *d_quad = (int32_t)dq;
     }
     g->prev_count[0] = cap->edge_count[0];
     g->prev_count[1] = cap->edge_count[1];
     g->prev_quad = cap->quad_count;
-    if (!git_registers_plausible(g, cap, d_a, d_b, d_quad, now_us, dt_us))
+}
+
+/* A speed measured over the window from the reference edge to the newest one (a reference
+   edge exists): n*L/dt with its bounds; the same speed again when no time has passed. */
+static void git_window_speed(git_state_t *g, uint32_t newest, git_meas_t *m)
+{
+    const float len = g->edge_length_m;
+    const uint32_t dt_e = newest - g->ref_edge_us;
+    if (dt_e > 0U)
     {
-        /* refused at the boundary: nothing of this step is counted; the counters are
-           resynchronised above and the next speed measurement starts from a new edge */
-        g->have_ref = false;
+        const float dt_s = (float)dt_e * 1.0e-6f;
+        const float v = ((float)g->window_edges * len) / dt_s;
+        /* each latched stamp is within 1 us of its edge, and each edge within flank_m
+           of its nominal place; the mean over the window is the speed at some instant
+           inside it, and the speed now differs from that by at most the adhesion
+           bound times the time from the window's start to now */
+        const float span_s = dt_s + ((float)g->idle_us * 1.0e-6f);
+        const float v_flank = (2.0f * g->flank_m) / dt_s;
+        const float q = ((algo_absf(v) * (2.0f / (float)dt_e)) + v_flank) + (ODO_CFG_ADHESION_ACCEL_MPS2 * span_s);
+        g->v_mps = v;
+        g->v_flank_mps = v_flank;
+        g->measured = true;
+        m->v_lo_mps = v - q;
+        m->v_hi_mps = v + q;
         g->window_edges = 0;
-        g->all_counted = false; /* this step's motion is lost: no bound from the edges since power-up */
-        m->status = ODO_SS_TACHO_HAL_FAULT;
-        return ODO_E_HAL;
-    }
-
-    n = git_signed_edges(g, d_a, d_b, d_quad, &m->status);
-    g->pos_edges += (int64_t)n;
-    wheel_um = (g->pos_edges * (int64_t)g->edge_length_nm) / 1000;
-    m->d_step_um = wheel_um - g->wheel_um;
-    g->wheel_um = wheel_um;
-
-    m->fresh = ((d_a + d_b) > 0U);
-    if (m->fresh)
-    {
-        const uint32_t newest = git_newest_stamp(cap, d_a, d_b, now_us);
-        /* before its first edge idle_us counts the time since power-up (saturating) */
-        const uint32_t since_up_us = ((GIT_IDLE_CAP_US - g->idle_us) > dt_us) ? (g->idle_us + dt_us) : GIT_IDLE_CAP_US;
-        /* the edges' sign holds at the newest edge only if they all went one way (no
-           back-and-forth in the step: each edge moved the quadrature count by one); since
-           that edge the wheel may have turned back at up to a_max */
-        const uint32_t k_u = (n < 0) ? (0U - (uint32_t)n) : (uint32_t)n;
-        const bool one_way = (k_u == (d_a + d_b));
-        g->window_edges += n;
-        g->idle_us = now_us - newest;
-        if (g->have_ref)
-        {
-            const uint32_t dt_e = newest - g->ref_edge_us;
-            if (dt_e > 0U)
-            {
-                const float dt_s = (float)dt_e * 1.0e-6f;
-                const float v = ((float)g->window_edges * len) / dt_s;
-                /* each latched stamp is within 1 us of its edge, and each edge within flank_m
-                   of its nominal place; the mean over the window is the speed at some instant
-                   inside it, and the speed now differs from that by at most the adhesion
-                   bound times the time from the window's start to now */
-                const float span_s = dt_s + ((float)g->idle_us * 1.0e-6f);
-                const float v_flank = (2.0f * g->flank_m) / dt_s;
-                const float q = ((algo_absf(v) * (2.0f / (float)dt_e)) + v_flank) + (ODO_CFG_ADHESION_ACCEL_MPS2 * span_s);
-                g->v_mps = v;
-                g->v_flank_mps = v_flank;
-                g->measured = true;
-                m->v_lo_mps = v - q;
-                m->v_hi_mps = v + q;
-                g->window_edges = 0;
-                g->ref_edge_us = newest;
-            }
-            else
-            {
-                m->v_lo_mps = g->v_mps;
-                m->v_hi_mps = g->v_mps;
-            }
-        }
-        else
-        {
-            /* first edge after rest: when rest was declared the speed was below the rest
-               bound sqrt(2*a_max*L); one more edge length at a_max adds as much again in
-               v^2, so |v| < sqrt(2) * rest bound. The first edges after power-up bound the
-               speed with the time since then (git_first_edge_bound), unless a step was
-               refused since power-up or a channel is faulty (its count is not the wheel's):
-               then only the edge's sign is known. */
-            const bool counted = g->all_counted && ((m->status & (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT)) == 0U);
-            float first = ODO_CFG_V_MAX_MPS;
-            if (g->measured)
-            {
-                first = 1.4143f * g->rest_bound_mps;
-            }
-            else if (counted)
-            {
-                first = git_first_edge_bound(g, k_u, since_up_us, dt_us);
-            }
-            else
-            {
-                /* nothing bounds the speed but the fastest train */
-            }
-            g->have_ref = true;
-            g->ref_edge_us = newest;
-            g->window_edges = 0;
-            g->v_mps = 0.0f;
-            g->v_flank_mps = 0.0f;
-            {
-                const float back = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
-                m->v_lo_mps = (one_way && (n > 0)) ? -back : -first;
-                m->v_hi_mps = (one_way && (n < 0)) ? back : first;
-            }
-        }
-        g->newest_edge_us = newest;
-        g->dir_sure = one_way;
-        if (n > 0)
-        {
-            g->dir = 1;
-        }
-        else if (n < 0)
-        {
-            g->dir = -1;
-        }
-        else
-        {
-            /* a back-and-forth: direction kept */
-        }
+        g->ref_edge_us = newest;
     }
     else
     {
-        float bound;
-        float mean_bound;
-        g->idle_us = ((GIT_IDLE_CAP_US - g->idle_us) > dt_us) ? (g->idle_us + dt_us) : GIT_IDLE_CAP_US;
-        /* the estimate follows the mean speed since the newest edge (below L/tau); the
-           interval takes the bound that holds whatever the train did meanwhile */
-        mean_bound = len / ((float)g->idle_us * 1.0e-6f);
-        bound = git_idle_bound(g, g->idle_us);
-        if (g->idle_us >= ODO_CFG_STANDSTILL_US)
-        {
-            m->status |= ODO_SS_TACHO_STANDSTILL;
-            g->v_mps = 0.0f;
-            g->v_flank_mps = 0.0f;
-            g->have_ref = false;
-            g->measured = true;
-        }
-        else if (algo_absf(g->v_mps) > mean_bound)
-        {
-            g->v_mps = (g->v_mps < 0.0f) ? -mean_bound : mean_bound;
-        }
-        else
-        {
-            /* the last measurement is still below the period bound */
-        }
-        {
-            /* since the newest edge, which went the way of dir, the wheel may have turned
-               back at up to a_max, but by less than it went on (no edge back): at most
-               a_max * tau and the rest bound sqrt(2 a_max G) */
-            const float back_t = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
-            const float back = (back_t < g->rest_bound_mps) ? back_t : g->rest_bound_mps;
-            m->v_lo_mps = (g->dir < 0) ? -bound : -back;
-            m->v_hi_mps = (g->dir < 0) ? back : bound;
-        }
-        if ((g->dir == 0) || (!g->dir_sure) || ((g->v_mps * (float)g->dir) < 0.0f))
-        {
-            /* never moved, the newest edges went both ways, or the last edge went against
-               the measured speed (a back-and-forth within the window): the direction is
-               not known */
-            m->v_lo_mps = -bound;
-            m->v_hi_mps = bound;
-        }
+        m->v_lo_mps = g->v_mps;
+        m->v_hi_mps = g->v_mps;
     }
+}
+
+/* The first edges after rest or power-up (no reference edge): they become the reference, and
+   bound the speed. When rest was declared the speed was below the rest bound sqrt(2*a_max*L);
+   one more edge length at a_max adds as much again in v^2, so |v| < sqrt(2) * rest bound. The
+   first edges after power-up bound the speed with the time since then (git_first_edge_bound),
+   unless a step was refused since power-up or a channel is faulty (its count is not the
+   wheel's): then only the edge's sign is known. `k_u` = |n| edges, `one_way` when they all
+   went one way, `since_up_us` the time since power-up (saturating). */
+static void git_first_edges(git_state_t *g, uint32_t newest, int32_t n, uint32_t k_u, bool one_way,
+                            uint32_t since_up_us, uint32_t dt_us, git_meas_t *m)
+{
+    const bool counted = g->all_counted && ((m->status & (ODO_SS_TACHO_CH_A_FAULT | ODO_SS_TACHO_CH_B_FAULT)) == 0U);
+    float first = ODO_CFG_V_MAX_MPS;
+    if (g->measured)
+    {
+        first = 1.4143f * g->rest_bound_mps;
+    }
+    else if (counted)
+    {
+        first = git_first_edge_bound(g, k_u, since_up_us, dt_us);
+    }
+    else
+    {
+        /* nothing bounds the speed but the fastest train */
+    }
+    g->have_ref = true;
+    g->ref_edge_us = newest;
+    g->window_edges = 0;
+    g->v_mps = 0.0f;
+    g->v_flank_mps = 0.0f;
+    {
+        const float back = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
+        m->v_lo_mps = (one_way && (n > 0)) ? -back : -first;
+        m->v_hi_mps = (one_way && (n < 0)) ? back : first;
+    }
+}
+
+/* A step with edges (d_a, d_b on the channels, n signed): the speed measured over the window,
+   or the first edges' bound; the newest edge, the direction. */
+static void git_edges(git_state_t *g, const odo_hal_capture_t *cap, uint32_t d_a, uint32_t d_b, int32_t n,
+                      uint32_t now_us, uint32_t dt_us, git_meas_t *m)
+{
+    const uint32_t newest = git_newest_stamp(cap, d_a, d_b, now_us);
+    /* before its first edge idle_us counts the time since power-up (saturating) */
+    const uint32_t since_up_us = ((GIT_IDLE_CAP_US - g->idle_us) > dt_us) ? (g->idle_us + dt_us) : GIT_IDLE_CAP_US;
+    /* the edges' sign holds at the newest edge only if they all went one way (no
+       back-and-forth in the step: each edge moved the quadrature count by one); since
+       that edge the wheel may have turned back at up to a_max */
+    const uint32_t k_u = (n < 0) ? (0U - (uint32_t)n) : (uint32_t)n;
+    const bool one_way = (k_u == (d_a + d_b));
+    g->window_edges += n;
+    g->idle_us = now_us - newest;
+    if (g->have_ref)
+    {
+        git_window_speed(g, newest, m);
+    }
+    else
+    {
+        git_first_edges(g, newest, n, k_u, one_way, since_up_us, dt_us, m);
+    }
+    g->newest_edge_us = newest;
+    g->dir_sure = one_way;
+    if (n > 0)
+    {
+        g->dir = 1;
+    }
+    else if (n < 0)
+    {
+        g->dir = -1;
+    }
+    else
+    {
+        /* a back-and-forth: direction kept */
+    }
+}
+
+/* A step without an edge: the time since the newest edge grows, the speed follows the mean
+   since then, the bounds are the idle bound (standstill after ODO_CFG_STANDSTILL_US). */
+static void git_no_edge(git_state_t *g, uint32_t dt_us, git_meas_t *m)
+{
+    float bound;
+    float mean_bound;
+    g->idle_us = ((GIT_IDLE_CAP_US - g->idle_us) > dt_us) ? (g->idle_us + dt_us) : GIT_IDLE_CAP_US;
+    /* the estimate follows the mean speed since the newest edge (below L/tau); the
+       interval takes the bound that holds whatever the train did meanwhile */
+    mean_bound = g->edge_length_m / ((float)g->idle_us * 1.0e-6f);
+    bound = git_idle_bound(g, g->idle_us);
+    if (g->idle_us >= ODO_CFG_STANDSTILL_US)
+    {
+        m->status |= ODO_SS_TACHO_STANDSTILL;
+        g->v_mps = 0.0f;
+        g->v_flank_mps = 0.0f;
+        g->have_ref = false;
+        g->measured = true;
+    }
+    else if (algo_absf(g->v_mps) > mean_bound)
+    {
+        g->v_mps = (g->v_mps < 0.0f) ? -mean_bound : mean_bound;
+    }
+    else
+    {
+        /* the last measurement is still below the period bound */
+    }
+    {
+        /* since the newest edge, which went the way of dir, the wheel may have turned
+           back at up to a_max, but by less than it went on (no edge back): at most
+           a_max * tau and the rest bound sqrt(2 a_max G) */
+        const float back_t = ODO_CFG_ADHESION_ACCEL_MPS2 * ((float)g->idle_us * 1.0e-6f);
+        const float back = (back_t < g->rest_bound_mps) ? back_t : g->rest_bound_mps;
+        m->v_lo_mps = (g->dir < 0) ? -bound : -back;
+        m->v_hi_mps = (g->dir < 0) ? back : bound;
+    }
+    if ((g->dir == 0) || (!g->dir_sure) || ((g->v_mps * (float)g->dir) < 0.0f))
+    {
+        /* never moved, the newest edges went both ways, or the last edge went against
+           the measured speed (a back-and-forth within the window): the direction is
+           not known */
+        m->v_lo_mps = -bound;
+        m->v_hi_mps = bound;
+    }
+}
+
+/* The rest of the measurement from the state: speed, age, direction, the constants, and the
+   wheel acceleration over the history of measured speeds. */
+static void git_finish(git_state_t *g, uint32_t now_us, git_meas_t *m)
+{
     m->v_mps = g->v_mps;
     /* Age of what the estimate rests on: the newest edge while moving; at standstill the
        absence of edges over the whole detection window is observed up to now. */
@@ -428,7 +429,7 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
     {
         git_push_hist(g, g->v_mps, now_us);
     }
-    m->edge_length_m = len;
+    m->edge_length_m = g->edge_length_m;
     m->gap_m = g->gap_m;
     m->v_flank_mps = g->v_flank_mps;
     m->v_hist_ext_mps = 0.0f;
@@ -456,5 +457,47 @@ odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t n
             m->accel_valid = false;
         }
     }
+}
+
+odo_status_t git_update(git_state_t *g, const odo_hal_capture_t *cap, uint32_t now_us, uint32_t dt_us, git_meas_t *m)
+{
+    uint32_t d_a;
+    uint32_t d_b;
+    int32_t d_quad;
+    int32_t n;
+    int64_t wheel_um;
+    if ((g == NULL) || (cap == NULL) || (m == NULL))
+    {
+        return ODO_E_NULL;
+    }
+    m->status = 0U;
+    git_deltas(g, cap, &d_a, &d_b, &d_quad);
+    if (!git_registers_plausible(g, cap, d_a, d_b, d_quad, now_us, dt_us))
+    {
+        /* refused at the boundary: nothing of this step is counted; the counters are
+           resynchronised above and the next speed measurement starts from a new edge */
+        g->have_ref = false;
+        g->window_edges = 0;
+        g->all_counted = false; /* this step's motion is lost: no bound from the edges since power-up */
+        m->status = ODO_SS_TACHO_HAL_FAULT;
+        return ODO_E_HAL;
+    }
+
+    n = git_signed_edges(g, d_a, d_b, d_quad, &m->status);
+    g->pos_edges += (int64_t)n;
+    wheel_um = (g->pos_edges * (int64_t)g->edge_length_nm) / 1000;
+    m->d_step_um = wheel_um - g->wheel_um;
+    g->wheel_um = wheel_um;
+
+    m->fresh = ((d_a + d_b) > 0U);
+    if (m->fresh)
+    {
+        git_edges(g, cap, d_a, d_b, n, now_us, dt_us, m);
+    }
+    else
+    {
+        git_no_edge(g, dt_us, m);
+    }
+    git_finish(g, now_us, m);
     return ODO_OK;
 }
