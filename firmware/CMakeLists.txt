@@ -67,8 +67,17 @@ set_target_properties(odo_sil_port PROPERTIES C_STANDARD 99)
 
 string(JOIN " " ODO_CORE_FLAGS_STR ${ODO_CORE_FLAGS})
 add_executable(odosil-fw-runner ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/odosil_fw_runner.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_input.c ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_socketcan.c)
-target_link_libraries(odosil-fw-runner PRIVATE odo_sil_port odosil_lcmtypes_c PkgConfig::LCM)
+  ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_socketcan.c)
+# the runner's live LCM input (sil_lcm_input.h), a library of its own for its native test
+add_library(odo_sil_lcm_input STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_input.c ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_udpm.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_filter.c ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_fifo.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil/sil_lcm_wire.c)
+target_include_directories(odo_sil_lcm_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ports/sil)
+target_link_libraries(odo_sil_lcm_input PUBLIC odosil_lcmtypes_c PkgConfig::LCM)
+target_compile_options(odo_sil_lcm_input PRIVATE -Wall -Wextra -Werror)
+set_target_properties(odo_sil_lcm_input PROPERTIES C_STANDARD 99)
+target_link_libraries(odosil-fw-runner PRIVATE odo_sil_port odo_sil_lcm_input odosil_lcmtypes_c PkgConfig::LCM)
 target_compile_options(odosil-fw-runner PRIVATE -Wall -Wextra -Werror)
 target_compile_definitions(odosil-fw-runner PRIVATE
   "ODO_COMPILER=\"gcc ${CMAKE_C_COMPILER_VERSION}\""

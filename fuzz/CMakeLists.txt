@@ -68,7 +68,8 @@ target_link_libraries(fuzz_odo_step PRIVATE fz_odo_core m)
 
 # The runner's main() under another name, called by the target.
 odosil_fuzz_target(fuzz_runner fuzz_runner.c ${FW}/ports/sil/odosil_fw_runner.c
-  ${FW}/ports/sil/sil_lcm_input.c ${FW}/ports/sil/sil_socketcan.c)
+  ${FW}/ports/sil/sil_lcm_input.c ${FW}/ports/sil/sil_lcm_udpm.c ${FW}/ports/sil/sil_lcm_filter.c
+  ${FW}/ports/sil/sil_lcm_fifo.c ${FW}/ports/sil/sil_lcm_wire.c ${FW}/ports/sil/sil_socketcan.c)
 set_source_files_properties(${FW}/ports/sil/odosil_fw_runner.c PROPERTIES COMPILE_DEFINITIONS "main=odosil_fw_runner_main")
 target_link_libraries(fuzz_runner PRIVATE fz_sil_port odosil_lcmtypes_c PkgConfig::LCM m)
 

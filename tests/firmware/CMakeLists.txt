@@ -1,5 +1,5 @@
-# Firmware unit tests (cmocka): one test file per core source file, a fake HAL, and the
-# runner end to end.
+# Firmware unit tests (cmocka): one test file per core source file, a fake HAL, the runner
+# end to end, and the runner's live LCM input against liblcm.
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 set(FW_SRC ${CMAKE_SOURCE_DIR}/firmware/src)
@@ -24,3 +24,10 @@ target_link_libraries(test_fw_runner PRIVATE odosil_lcmtypes_c PkgConfig::LCM Pk
 target_compile_options(test_fw_runner PRIVATE ${FW_TEST_WARNINGS})
 add_dependencies(test_fw_runner odosil-fw-runner)
 add_test(NAME fw_runner COMMAND test_fw_runner $<TARGET_FILE:odosil-fw-runner> ${CMAKE_CURRENT_BINARY_DIR}/runner_work)
+
+# the runner's live LCM input against liblcm's own publisher (udpm:// on the loopback)
+add_executable(test_fw_sil_lcm_input test_sil_lcm_input.c)
+target_link_libraries(test_fw_sil_lcm_input PRIVATE odo_sil_lcm_input odosil_lcmtypes_c PkgConfig::LCM PkgConfig::CMOCKA)
+target_compile_options(test_fw_sil_lcm_input PRIVATE ${FW_TEST_WARNINGS})
+add_test(NAME fw_sil_lcm_input COMMAND test_fw_sil_lcm_input)
+set_tests_properties(fw_sil_lcm_input PROPERTIES TIMEOUT 60)

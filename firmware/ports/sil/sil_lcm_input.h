@@ -19,7 +19,13 @@
  * (ODOSIL_LOCKSTEP_ACK, cycle 0) until the first event arrives, acknowledges each tick after
  * its reports are published, and stops at ODOSIL_END. Other providers (file://, a log played
  * by liblcm; memq://) are read through liblcm; the stream ends at the end of the file and
- * there is no lockstep. */
+ * there is no lockstep.
+ *
+ * Made of: sil_lcm_input.c (this interface: channel selection, order, record, lockstep, end),
+ * sil_lcm_fifo.c (the queue of complete messages), sil_lcm_udpm.c (the udpm:// receive path:
+ * sockets, LCM framing, fragment reassembly, sequence numbers), sil_lcm_filter.c (the kernel
+ * filters), sil_lcm_wire.c (the framing constants and the error record they share). Tested
+ * against liblcm's own publisher: tests/firmware/test_sil_lcm_input.c. */
 #ifndef SIL_LCM_INPUT_H
 #define SIL_LCM_INPUT_H
 
