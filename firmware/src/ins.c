@@ -589,6 +589,119 @@ static float ins_axle_gate(const ins_state_t *s, const ins_input_t *in, uint32_t
            (q->gate_sigma * (ins_wheel_sigma(q, m) + ins_wheel_sigma(q, o)));
 }
 
+/* The side checks of wheel i (a candidate: usable, its acceleration plausible): the slide and
+   slip gate of the phase, the other axle's judgement, and a wheel beyond its gate judged by the
+   specific force. false: refused (its flag in *st). */
+static bool ins_wheel_sides(const ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
+{
+    const git_meas_t *m = &in->axle[i];
+    const ins_params_t *q = &s->prm;
+    bool cand = true;
+    const float pred = s->v / (1.0f + s->k[i]);
+    const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
+    const float nu = m->v_mps - pred;
+    /* A sustained slide (braking) or slip (traction) at a constant ratio has the train's
+       acceleration, and without an accelerometer no wheel acceleration check exists at
+       all; meanwhile the speed variance grows until the innovation gate passes such a
+       wheel. In braking a wheel can only under-read, in traction only over-read: a wheel
+       is then taken only when it reads on the side a sliding (slipping) wheel cannot, or
+       within its own noise (gate_sigma of it with an accelerometer, one sigma without;
+       the phase is that of the last measured acceleration). Refusing is the safe side:
+       the interval keeps growing until a credible aid comes. */
+    const float phase = s->a_hold * s->v; /* < 0: braking, > 0: traction */
+    /* the wheel's own scale error is part of what it may read off the train's speed:
+       within its bound by construction (the tolerance and the estimate, or interval_sigma
+       of its balise calibration), as in the interval (a wheel 13 % larger than
+       configured, tolerance 16 %, was taken as sliding from the first cycles on) */
+    const float k_b = ins_scale_bound(s, i, tol_d);
+    const float tol = (in->imu_ok ? (q->gate_sigma * sig) : sig) + (algo_absf(pred) * k_b);
+    if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
+        (((phase < 0.0f) && ((nu * (float)m->dir) < -tol)) || ((phase > 0.0f) && ((nu * (float)m->dir) > tol))))
+    {
+        cand = false;
+        *st |= ((nu * (float)m->dir) > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
+    }
+    /* An interval wider than the wheel's noise gate (its scale-free part: the scale is
+       common to the wheel and the interval) cannot judge the wheel: a wheel that reads
+       anywhere inside it passes every gate and, taken, closes the interval around itself
+       (pulse loss on one axle after 10 s of dead reckoning at 92 m/s: the interval
+       [-21, 179] m/s closed on the 28 m/s that axle read while the train ran at 88). The
+       other axle judges it then, where it is healthy and measured: if both read different
+       speeds beyond the axle gate, their noise and flank errors and both wheels' scale
+       bounds, the wheel is taken only where the phase makes it the credible one of the two
+       (braking: the faster, traction: the slower, as SCMT chooses), never in neither
+       (coasting: a fault). With no such axle, the gates above are all there is. */
+    if (cand)
+    {
+        const uint32_t j = (ODO_TACHO_MAX - 1U) - i; /* the other axle (two) */
+        const git_meas_t *o = &in->axle[j];
+        const float vi0 = m->v_mps * (1.0f + s->k[i]);
+        const float d0 = algo_absf(vi0 - (o->v_mps * (1.0f + s->k[j])));
+        /* (the fixed and relative axle gate alone first: the rest of the gate, and the
+           interval's split, are computed only for two axles that may disagree) */
+        if (ins_axle_usable(o) && (d0 > (ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * algo_absf(vi0)))))
+        {
+            float vij;
+            const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
+            const float above = vij * (float)m->dir; /* > 0: this wheel reads the faster */
+            const bool moving = algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2;
+            if ((algo_absf(vij) > gate) &&
+                (!(moving && (((phase < 0.0f) && (above > 0.0f)) || ((phase > 0.0f) && (above < 0.0f))))))
+            {
+                ins_scale_bounds_t sb;
+                float var_v;
+                float det_v;
+                ins_scale_bounds(s, tol_d, &sb);
+                ins_scale_split(s, &sb, INS_V, &var_v, &det_v);
+                if ((q->interval_sigma * algo_sqrt_upper(var_v)) > (in->imu_ok ? (q->gate_sigma * sig) : sig))
+                {
+                    cand = false;
+                    *st |= (above > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
+                }
+            }
+        }
+    }
+    /* A wheel that reads beyond its own gate and scale bound from the filter's speed passes
+       the innovation gate only where the filter's interval is too wide to judge it, and,
+       taken, closes that interval around itself. The phase that says which side a wheel
+       can err on is then not the filter's acceleration: its pitch is as uncertain as its
+       speed (a pitch run away to +4.9 m/s^2 made a locked wheel at 0.3 m/s a slipping
+       wheel's credible side against 480 m/s; on a gradient a train braking on locked wheels
+       still accelerates down it: a wheel still at 0 taken against a train rolling back at
+       36 m/s, falsify r000091 of the 240-run search; a filter acceleration below the coast
+       threshold with an emergency brake applied, r000190). The accelerometer itself is:
+       its specific force less the bias is the non-gravitational force per mass, which
+       opposes the motion in a braking (wheels can under-read) and drives it in traction
+       (they can over-read), whatever the gradient. Such a wheel is taken only on the side
+       that force makes credible, beyond the bias's uncertainty (interval_sigma of it) and
+       ODO_CFG_STILL_ACCEL_MPS2 (noise, running resistance), or where the other axle,
+       healthy and turning, reads the same within the axle gate; otherwise the INS
+       dead-reckons, inside its carried report. */
+    if (cand && in->imu_ok && (algo_absf(nu) > tol))
+    {
+        const int32_t force = ins_force_phase(s, in, m->dir);
+        const float over = nu * (float)m->dir; /* > 0: the wheel reads faster than the filter */
+        const bool sided = ((force < 0) && (over > 0.0f)) || ((force > 0) && (over < 0.0f));
+        /* an acceleration no train has (adhesion and the steepest gradient) is the INS's
+           own error (a pitch run away), not a phase: two axles that read the same then
+           carry the speed, as before the filter ran away */
+        bool agree = false;
+        if ((!sided) && (algo_absf(s->a) > (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
+            ins_axle_usable(&in->axle[(ODO_TACHO_MAX - 1U) - i]))
+        {
+            float vij;
+            const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
+            agree = algo_absf(vij) <= gate;
+        }
+        if ((!sided) && (!agree))
+        {
+            cand = false;
+            *st |= (over > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
+        }
+    }
+    return cand;
+}
+
 static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
 {
     const git_meas_t *m = &in->axle[i];
@@ -615,108 +728,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     }
     if (cand)
     {
-        const float pred = s->v / (1.0f + s->k[i]);
-        const float sig = q->wheel_sigma_fixed_mps + (q->wheel_sigma_rel * algo_absf(m->v_mps));
-        const float nu = m->v_mps - pred;
-        /* A sustained slide (braking) or slip (traction) at a constant ratio has the train's
-           acceleration, and without an accelerometer no wheel acceleration check exists at
-           all; meanwhile the speed variance grows until the innovation gate passes such a
-           wheel. In braking a wheel can only under-read, in traction only over-read: a wheel
-           is then taken only when it reads on the side a sliding (slipping) wheel cannot, or
-           within its own noise (gate_sigma of it with an accelerometer, one sigma without;
-           the phase is that of the last measured acceleration). Refusing is the safe side:
-           the interval keeps growing until a credible aid comes. */
-        const float phase = s->a_hold * s->v; /* < 0: braking, > 0: traction */
-        /* the wheel's own scale error is part of what it may read off the train's speed:
-           within its bound by construction (the tolerance and the estimate, or interval_sigma
-           of its balise calibration), as in the interval (a wheel 13 % larger than
-           configured, tolerance 16 %, was taken as sliding from the first cycles on) */
-        const float k_b = ins_scale_bound(s, i, tol_d);
-        const float tol = (in->imu_ok ? (q->gate_sigma * sig) : sig) + (algo_absf(pred) * k_b);
-        if ((algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) &&
-            (((phase < 0.0f) && ((nu * (float)m->dir) < -tol)) || ((phase > 0.0f) && ((nu * (float)m->dir) > tol))))
-        {
-            cand = false;
-            *st |= ((nu * (float)m->dir) > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
-        }
-        /* An interval wider than the wheel's noise gate (its scale-free part: the scale is
-           common to the wheel and the interval) cannot judge the wheel: a wheel that reads
-           anywhere inside it passes every gate and, taken, closes the interval around itself
-           (pulse loss on one axle after 10 s of dead reckoning at 92 m/s: the interval
-           [-21, 179] m/s closed on the 28 m/s that axle read while the train ran at 88). The
-           other axle judges it then, where it is healthy and measured: if both read different
-           speeds beyond the axle gate, their noise and flank errors and both wheels' scale
-           bounds, the wheel is taken only where the phase makes it the credible one of the two
-           (braking: the faster, traction: the slower, as SCMT chooses), never in neither
-           (coasting: a fault). With no such axle, the gates above are all there is. */
-        if (cand)
-        {
-            const uint32_t j = (ODO_TACHO_MAX - 1U) - i; /* the other axle (two) */
-            const git_meas_t *o = &in->axle[j];
-            const float vi0 = m->v_mps * (1.0f + s->k[i]);
-            const float d0 = algo_absf(vi0 - (o->v_mps * (1.0f + s->k[j])));
-            /* (the fixed and relative axle gate alone first: the rest of the gate, and the
-               interval's split, are computed only for two axles that may disagree) */
-            if (ins_axle_usable(o) && (d0 > (ODO_CFG_AXLE_GATE_MPS + (ODO_CFG_AXLE_GATE_REL * algo_absf(vi0)))))
-            {
-                float vij;
-                const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
-                const float above = vij * (float)m->dir; /* > 0: this wheel reads the faster */
-                const bool moving = algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2;
-                if ((algo_absf(vij) > gate) &&
-                    (!(moving && (((phase < 0.0f) && (above > 0.0f)) || ((phase > 0.0f) && (above < 0.0f))))))
-                {
-                    ins_scale_bounds_t sb;
-                    float var_v;
-                    float det_v;
-                    ins_scale_bounds(s, tol_d, &sb);
-                    ins_scale_split(s, &sb, INS_V, &var_v, &det_v);
-                    if ((q->interval_sigma * algo_sqrt_upper(var_v)) > (in->imu_ok ? (q->gate_sigma * sig) : sig))
-                    {
-                        cand = false;
-                        *st |= (above > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
-                    }
-                }
-            }
-        }
-        /* A wheel that reads beyond its own gate and scale bound from the filter's speed passes
-           the innovation gate only where the filter's interval is too wide to judge it, and,
-           taken, closes that interval around itself. The phase that says which side a wheel
-           can err on is then not the filter's acceleration: its pitch is as uncertain as its
-           speed (a pitch run away to +4.9 m/s^2 made a locked wheel at 0.3 m/s a slipping
-           wheel's credible side against 480 m/s; on a gradient a train braking on locked wheels
-           still accelerates down it: a wheel still at 0 taken against a train rolling back at
-           36 m/s, falsify r000091 of the 240-run search; a filter acceleration below the coast
-           threshold with an emergency brake applied, r000190). The accelerometer itself is:
-           its specific force less the bias is the non-gravitational force per mass, which
-           opposes the motion in a braking (wheels can under-read) and drives it in traction
-           (they can over-read), whatever the gradient. Such a wheel is taken only on the side
-           that force makes credible, beyond the bias's uncertainty (interval_sigma of it) and
-           ODO_CFG_STILL_ACCEL_MPS2 (noise, running resistance), or where the other axle,
-           healthy and turning, reads the same within the axle gate; otherwise the INS
-           dead-reckons, inside its carried report. */
-        if (cand && in->imu_ok && (algo_absf(nu) > tol))
-        {
-            const int32_t force = ins_force_phase(s, in, m->dir);
-            const float over = nu * (float)m->dir; /* > 0: the wheel reads faster than the filter */
-            const bool sided = ((force < 0) && (over > 0.0f)) || ((force > 0) && (over < 0.0f));
-            /* an acceleration no train has (adhesion and the steepest gradient) is the INS's
-               own error (a pitch run away), not a phase: two axles that read the same then
-               carry the speed, as before the filter ran away */
-            bool agree = false;
-            if ((!sided) && (algo_absf(s->a) > (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
-                ins_axle_usable(&in->axle[(ODO_TACHO_MAX - 1U) - i]))
-            {
-                float vij;
-                const float gate = ins_axle_gate(s, in, i, tol_d, &vij);
-                agree = algo_absf(vij) <= gate;
-            }
-            if ((!sided) && (!agree))
-            {
-                cand = false;
-                *st |= (over > 0.0f) ? ODO_SS_TACHO_SLIP : ODO_SS_TACHO_SLIDE;
-            }
-        }
+        cand = ins_wheel_sides(s, in, i, tol_d, st);
     }
     if (cand)
     {
