@@ -94,6 +94,27 @@ void algo_powerup_bounds(const git_meas_t axle[ODO_TACHO_MAX], float tol, float 
     *hi = (*hi < ODO_CFG_V_MAX_MPS) ? *hi : ODO_CFG_V_MAX_MPS;
 }
 
+void algo_powerup_step(const git_meas_t axle[ODO_TACHO_MAX], float tol, float dt, algo_powerup_step_t *ps)
+{
+    const git_meas_t *m0 = &axle[0];
+    const git_meas_t *m1 = &axle[1];
+    const int64_t a0 = (m0->d_step_um < 0) ? -m0->d_step_um : m0->d_step_um;
+    const int64_t a1 = (m1->d_step_um < 0) ? -m1->d_step_um : m1->d_step_um;
+    const int64_t dd = (a0 >= a1) ? m0->d_step_um : m1->d_step_um;
+    const float dd_m = (float)dd * 1.0e-6f;
+    bool grow;
+    algo_powerup_bounds(axle, tol, &ps->lo_mps, &ps->hi_mps, &grow);
+    ps->d_um = dd;
+    ps->tol_um = algo_ceil_um(algo_absf(dd_m) * tol);
+    ps->over_um = 0;
+    ps->under_um = 0;
+    if (grow)
+    {
+        ps->over_um = algo_ceil_um(dd_m - (ps->lo_mps * dt));
+        ps->under_um = algo_ceil_um((ps->hi_mps * dt) - dd_m);
+    }
+}
+
 uint8_t algo_direction(float v_mps, uint8_t at_rest)
 {
     uint8_t d = at_rest;

@@ -87,6 +87,22 @@ uint32_t algo_axle_modes(const uint32_t st[ODO_TACHO_MAX]);
     the caller's locals). */
 void algo_powerup_bounds(const git_meas_t axle[ODO_TACHO_MAX], float tol, float *lo, float *hi, bool *grow);
 
+/** One step before any speed measurement, as both estimators count it: the distance of the axle
+    that moved most (d_um, counted on the nominal wheel), its share of the diameter tolerance
+    (tol_um), and where algo_powerup_bounds says the interval grows, what the speed bounds allow
+    beyond the counted distance either way over the step (over_um: less motion, lo * dt;
+    under_um: more, hi * dt; both 0 otherwise). lo, hi: algo_powerup_bounds'. Cannot fail. */
+typedef struct
+{
+    int64_t d_um;
+    int64_t tol_um;
+    int64_t over_um;
+    int64_t under_um;
+    float lo_mps;
+    float hi_mps;
+} algo_powerup_step_t;
+void algo_powerup_step(const git_meas_t axle[ODO_TACHO_MAX], float tol, float dt, algo_powerup_step_t *ps);
+
 /** Direction of motion of a signed speed (odo_direction_t); `at_rest` when v is 0. */
 uint8_t algo_direction(float v_mps, uint8_t at_rest);
 

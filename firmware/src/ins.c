@@ -470,29 +470,14 @@ static void ins_propagate(ins_state_t *s, const ins_input_t *in, float dt, bool 
    from the axles' speed bounds (as SCMT), speed unknown. */
 static void ins_powerup(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, float dt)
 {
-    const git_meas_t *m0 = &in->axle[0];
-    const git_meas_t *m1 = &in->axle[1];
-    const int64_t a0 = (m0->d_step_um < 0) ? -m0->d_step_um : m0->d_step_um;
-    const int64_t a1 = (m1->d_step_um < 0) ? -m1->d_step_um : m1->d_step_um;
-    const int64_t dd = (a0 >= a1) ? m0->d_step_um : m1->d_step_um;
-    float lo;
-    float hi;
-    bool grow;
-    const float dd_m = (float)dd * 1.0e-6f;
-    int64_t over;
-    int64_t under;
-    algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &lo, &hi, &grow);
-    over = algo_ceil_um(dd_m - (lo * dt));
-    under = algo_ceil_um((hi * dt) - dd_m);
-    s->s_um += dd;
+    algo_powerup_step_t ps;
+    algo_powerup_step(in->axle, p->wheel_diameter_tolerance, dt, &ps);
+    s->s_um += ps.d_um;
     /* the counted edges are of the nominal wheel: the true one differs by the tolerance */
-    s->extra_um += algo_ceil_um(algo_absf(dd_m) * p->wheel_diameter_tolerance);
-    if (grow)
-    {
-        /* without an edge on an axle read the wheels moved less than the one edge the report
-           adds; with no axle read the step's motion is unknown */
-        s->extra_um += (over > under) ? over : under;
-    }
+    s->extra_um += ps.tol_um;
+    /* without an edge on an axle read the wheels moved less than the one edge the report
+       adds (over and under are 0 then); with no axle read the step's motion is unknown */
+    s->extra_um += (ps.over_um > ps.under_um) ? ps.over_um : ps.under_um;
 }
 
 /* Variance of the acceleration a = f_x - b - g sin(theta) from the bias and pitch errors:

@@ -289,34 +289,22 @@ static void scmt_powerup(scmt_state_t *s, const odo_params_t *p, const scmt_inpu
 {
     const git_meas_t *m0 = &in->axle[0];
     const git_meas_t *m1 = &in->axle[1];
-    const int64_t a0 = (m0->d_step_um < 0) ? -m0->d_step_um : m0->d_step_um;
-    const int64_t a1 = (m1->d_step_um < 0) ? -m1->d_step_um : m1->d_step_um;
-    const int64_t dd = (a0 >= a1) ? m0->d_step_um : m1->d_step_um;
-    float lo;
-    float hi;
-    bool grow;
-    const float dd_m = (float)dd * 1.0e-6f;
-    algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &lo, &hi, &grow);
-    s->v_min = lo;
-    s->v_max = hi;
-    s->v_est = algo_minf(algo_maxf(0.0f, lo), hi);
+    algo_powerup_step_t ps;
+    algo_powerup_step(in->axle, p->wheel_diameter_tolerance, dt, &ps);
+    s->v_min = ps.lo_mps;
+    s->v_max = ps.hi_mps;
+    s->v_est = algo_minf(algo_maxf(0.0f, ps.lo_mps), ps.hi_mps);
     s->a_est = 0.0f;
-    s->d_est_um += dd;
-    {
-        /* the counted edges are of the nominal wheel: the true one differs by the tolerance */
-        const int64_t add = algo_ceil_um(algo_absf(dd_m) * p->wheel_diameter_tolerance);
-        s->over_um += add;
-        s->under_um += add;
-    }
-    if (grow)
-    {
-        s->over_um += algo_ceil_um(dd_m - (lo * dt));
-        s->under_um += algo_ceil_um((hi * dt) - dd_m);
-    }
-    /* else no edge on either axle read: each wheel has moved less than one edge length since
-       its newest edge (or power-up), which the report's one-edge allowance covers; integrating
-       the no-edge speed bound would count that edge again every step. With no axle read the
-       step's motion is unknown and grows the allowance (algo_powerup_bounds). */
+    s->d_est_um += ps.d_um;
+    /* the counted edges are of the nominal wheel: the true one differs by the tolerance; and
+       where the speed bounds grow the interval, what they allow beyond the counted distance.
+       Without an edge on either axle read (over and under are 0 then) each wheel has moved
+       less than one edge length since its newest edge (or power-up), which the report's
+       one-edge allowance covers; integrating the no-edge speed bound would count that edge
+       again every step. With no axle read the step's motion is unknown and grows the
+       allowance (algo_powerup_bounds). */
+    s->over_um += ps.tol_um + ps.over_um;
+    s->under_um += ps.tol_um + ps.under_um;
     s->age_us = (m0->age_us < m1->age_us) ? m0->age_us : m1->age_us;
     s->last_axle = SCMT_NONE;
 }
