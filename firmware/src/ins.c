@@ -1208,179 +1208,118 @@ static void ins_carry_report(ins_state_t *s, const ins_input_t *in, float dt, bo
     s->rep_valid = true;
 }
 
-odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, odo_report_t *r)
+/* The first speed measurement: the speed starts from the first measured axle. */
+static void ins_first_measurement(ins_state_t *s, const ins_input_t *in)
 {
-    uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
-    uint32_t ss = 0U;
-    bool used_any = false;
-    bool all_still = true;
+    const uint32_t k = in->axle[0].measured ? 0U : 1U;
+    const git_meas_t *m = &in->axle[k];
+    const float hi = m->v_hi_mps - m->v_mps;
+    const float lo = m->v_mps - m->v_lo_mps;
+    const float sq = ins_wheel_sigma(&s->prm, m);
+    float sig = (hi > lo) ? hi : lo;
+    sig = (sig > sq) ? sig : sq;
+    const uint32_t kk = INS_K0 + k;
+    s->v = m->v_mps * (1.0f + s->k[k]);
+    /* its uncertainty: the measurement's bounds taken as one sigma, at least the
+       wheel noise, and the wheel's scale: v = z (1 + k), so dv = z dk + noise, which
+       correlates v with k (without it the filter took the speed of a wheel 8 % smaller
+       than configured as known, and its interval missed the truth from the first
+       kilometre on, every balise refused by the gate) */
+    s->P[INS_V][INS_V] = (sig * sig) + ((m->v_mps * m->v_mps) * s->P[kk][kk]);
+    s->P[INS_V][kk] = m->v_mps * s->P[kk][kk];
+    s->P[kk][INS_V] = s->P[INS_V][kk];
+    s->measured = true;
+}
+
+/* Rest (a zero-velocity update, and the gyro's biases at rest) or locked wheels, and the creep
+   allowance of the speed carried from a wheel. Returns whether rest was taken. */
+static bool ins_rest_step(ins_state_t *s, const ins_input_t *in, const odo_params_t *p, float dt, bool all_still,
+                          bool used_any)
+{
     bool zupt = false;
-    bool radar_used = false;
-    uint32_t i;
-    float dt;
-    float len = 0.0f;
-    float slack = 0.0f;
-    float sd_v;
-    int64_t half_um;
-    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
-                                            (in != NULL) ? in->dt_us : 0U);
-    if (rc != ODO_OK)
+    /* still wheels are rest, or locked wheels on a sliding train (|a| = mu g): rest only
+       with an acceleration consistent with 0 within its own uncertainty (pitch and bias;
+       wide only before the pitch is known, e.g. at power-up on a gradient) */
+    if (all_still && in->imu_ok &&
+        ins_rest_plausible(s, in, p) &&
+        (algo_absf(s->a) < (s->prm.zupt_accel_mps2 +
+                           (s->prm.gate_sigma *
+                            algo_sqrt_upper(ins_accel_var(s))))))
     {
-        return rc;
-    }
-    dt = (float)in->dt_us * 1.0e-6f;
-    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
-    if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
-    {
-        ins_powerup(s, p, in, dt);
-        for (i = 0U; i < ODO_TACHO_MAX; i++)
+        float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+        zupt = ins_update_consider(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma,
+                                   INS_SCALES_MASK);
+        if (in->gyro_ok)
         {
-            st[i] |= ODO_SS_TACHO_NOT_CREDIBLE;
+            ins_zaru(s, in, dt);
         }
+    }
+    s->still = zupt;
+    if (zupt)
+    {
+        s->v_wheel_last_mps = 0.0f;
+        s->still_us = 0U;
+    }
+    else if (all_still)
+    {
+        /* still wheels on a train not taken to be at rest: they may be locked */
+        s->recover[0] = 0U;
+        s->recover[1] = 0U;
+        s->locked[0] = true;
+        s->locked[1] = true;
     }
     else
     {
-        if (!s->measured)
-        {
-            /* first measurement: the speed starts from the first measured axle */
-            const uint32_t k = in->axle[0].measured ? 0U : 1U;
-            const git_meas_t *m = &in->axle[k];
-            const float hi = m->v_hi_mps - m->v_mps;
-            const float lo = m->v_mps - m->v_lo_mps;
-            const float sq = ins_wheel_sigma(&s->prm, m);
-            float sig = (hi > lo) ? hi : lo;
-            sig = (sig > sq) ? sig : sq;
-            const uint32_t kk = INS_K0 + k;
-            s->v = m->v_mps * (1.0f + s->k[k]);
-            /* its uncertainty: the measurement's bounds taken as one sigma, at least the
-               wheel noise, and the wheel's scale: v = z (1 + k), so dv = z dk + noise, which
-               correlates v with k (without it the filter took the speed of a wheel 8 % smaller
-               than configured as known, and its interval missed the truth from the first
-               kilometre on, every balise refused by the gate) */
-            s->P[INS_V][INS_V] = (sig * sig) + ((m->v_mps * m->v_mps) * s->P[kk][kk]);
-            s->P[INS_V][kk] = m->v_mps * s->P[kk][kk];
-            s->P[kk][INS_V] = s->P[INS_V][kk];
-            s->measured = true;
-        }
-        ins_propagate(s, in, dt, s->still && all_still, all_still);
-        /* first-order low-pass of the acceleration (backward Euler, stable for any dt) */
-        s->a_mean_mps2 += (dt / (ODO_CFG_REST_ACCEL_TAU_S + dt)) * (s->a - s->a_mean_mps2);
-        for (i = 0U; i < ODO_TACHO_MAX; i++)
-        {
-            if (ins_wheel(s, in, i, p->wheel_diameter_tolerance, &st[i]))
-            {
-                used_any = true;
-            }
-        }
-        if ((!used_any) && (!all_still) && ins_wheel_judged(in))
-        {
-            /* a turning wheel was judged and none taken: what the wheels last showed is no
-               longer the train's speed, the INS's own interval is (a rest taken minutes before,
-               then wheels slipping and refused while the train rolled back at 9 m/s: when they
-               locked, the stale 0 of that rest made them rest at once, falsify r000076 of seed
-               15) */
-            s->v_wheel_last_mps = algo_absf(s->v) +
-                                  (s->prm.interval_sigma * algo_sqrt_upper(s->P[INS_V][INS_V]));
-        }
-        /* still wheels are rest, or locked wheels on a sliding train (|a| = mu g): rest only
-           with an acceleration consistent with 0 within its own uncertainty (pitch and bias;
-           wide only before the pitch is known, e.g. at power-up on a gradient) */
-        if (all_still && in->imu_ok &&
-            ins_rest_plausible(s, in, p) &&
-            (algo_absf(s->a) < (s->prm.zupt_accel_mps2 +
-                               (s->prm.gate_sigma *
-                                algo_sqrt_upper(ins_accel_var(s))))))
-        {
-            float h[INS_N] = {0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
-            zupt = ins_update_consider(s, h, -s->v, s->prm.zupt_sigma_mps * s->prm.zupt_sigma_mps, s->prm.gate_sigma,
-                                       INS_SCALES_MASK);
-            if (in->gyro_ok)
-            {
-                ins_zaru(s, in, dt);
-            }
-        }
-        s->still = zupt;
-        if (zupt)
-        {
-            s->v_wheel_last_mps = 0.0f;
-            s->still_us = 0U;
-        }
-        else if (all_still)
-        {
-            /* still wheels on a train not taken to be at rest: they may be locked */
-            s->recover[0] = 0U;
-            s->recover[1] = 0U;
-            s->locked[0] = true;
-            s->locked[1] = true;
-        }
-        else
-        {
-            s->still_us = 0U; /* moving */
-        }
-        /* creep: a credible wheel reads the train's speed within ODO_CFG_CREEP_REL (SCMT's
-           allowance); the speed carried from it keeps that bias until rest is observed */
-        if (zupt)
-        {
-            s->creep_v_mps = 0.0f;
-        }
-        else if (used_any)
-        {
-            s->creep_v_mps = ODO_CFG_CREEP_REL * algo_absf(s->v);
-        }
-        else
-        {
-            /* carried */
-        }
-        if (!(s->still && all_still))
-        {
-            s->creep_um += algo_ceil_um(s->creep_v_mps * dt);
-        }
-        if (in->radar_ok)
-        {
-            radar_used = ins_radar(s, in);
-            if (!radar_used)
-            {
-                ss |= ODO_SS_RADAR_NOT_USED;
-            }
-        }
-        if (radar_used)
-        {
-            s->radar_idle_us = 0U;
-        }
-        else
-        {
-            s->radar_idle_us = ((0xFFFFFFFFU - s->radar_idle_us) > in->dt_us) ? (s->radar_idle_us + in->dt_us)
-                                                                             : 0xFFFFFFFFU;
-        }
-        if ((in->balise != NULL) && in->balise->pending)
-        {
-            ins_balise(s, in->balise, in->balise_age_us, p->wheel_diameter_tolerance, &ss);
-        }
+        s->still_us = 0U; /* moving */
     }
-
-    /* a braking in which a wheel was refused as sliding, or against the accelerometer, may be
-       one in which the wheels taken slide too (ins_brake_bound); it ends with the braking: at
-       rest, or, with an accelerometer, once its specific force drives the train (the filter's
-       acceleration falling under the coast threshold is no end of it: the brake released at
-       mu 0.02 after an emergency brake from 81 m/s, the wheels still re-adhering 18 % low, the
-       filter's pitch off by 0.025 rad made it -0.07 m/s^2 against the true -0.31, and the
-       report closed on a re-adhering wheel, falsify r000025 of seed 15) */
+    /* creep: a credible wheel reads the train's speed within ODO_CFG_CREEP_REL (SCMT's
+       allowance); the speed carried from it keeps that bias until rest is observed */
+    if (zupt)
     {
-        const bool braking = (algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) && ((s->a_hold * s->v) < 0.0f);
-        const bool doubt = s->brake_doubt ||
-                           (braking && (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U));
-        if ((!s->measured) || zupt || (!doubt))
-        {
-            s->brake_doubt = false;
-        }
-        else
-        {
-            /* (the force's phase only where there is a doubt to end) */
-            s->brake_doubt = in->imu_ok ? (ins_force_phase(s, in, (s->v < 0.0f) ? -1 : 1) <= 0) : braking;
-        }
+        s->creep_v_mps = 0.0f;
     }
+    else if (used_any)
+    {
+        s->creep_v_mps = ODO_CFG_CREEP_REL * algo_absf(s->v);
+    }
+    else
+    {
+        /* carried */
+    }
+    if (!(s->still && all_still))
+    {
+        s->creep_um += algo_ceil_um(s->creep_v_mps * dt);
+    }
+    return zupt;
+}
 
-    /* report */
+/* A braking in which a wheel was refused as sliding, or against the accelerometer, may be
+   one in which the wheels taken slide too (ins_brake_bound); it ends with the braking: at
+   rest, or, with an accelerometer, once its specific force drives the train (the filter's
+   acceleration falling under the coast threshold is no end of it: the brake released at
+   mu 0.02 after an emergency brake from 81 m/s, the wheels still re-adhering 18 % low, the
+   filter's pitch off by 0.025 rad made it -0.07 m/s^2 against the true -0.31, and the
+   report closed on a re-adhering wheel, falsify r000025 of seed 15) */
+static void ins_brake_doubt_update(ins_state_t *s, const ins_input_t *in, const uint32_t st[ODO_TACHO_MAX], bool zupt)
+{
+    const bool braking = (algo_absf(s->a_hold) > ODO_CFG_STILL_ACCEL_MPS2) && ((s->a_hold * s->v) < 0.0f);
+    const bool doubt = s->brake_doubt ||
+                       (braking && (((st[0] | st[1]) & (ODO_SS_TACHO_SLIDE | ODO_SS_TACHO_ACCEL_IMPL)) != 0U));
+    if ((!s->measured) || zupt || (!doubt))
+    {
+        s->brake_doubt = false;
+    }
+    else
+    {
+        /* (the force's phase only where there is a doubt to end) */
+        s->brake_doubt = in->imu_ok ? (ins_force_phase(s, in, (s->v < 0.0f) ? -1 : 1) <= 0) : braking;
+    }
+}
+
+/* The report's mode bits, age and status of this step. */
+static void ins_mode_age(ins_state_t *s, const ins_input_t *in, const uint32_t st[ODO_TACHO_MAX], uint32_t ss,
+                         bool used_any, bool all_still, bool zupt, bool radar_used)
+{
     s->mode = s->measured ? 0U : ODO_MODE_NO_MOTION_DATA;
     if ((st[0] & ODO_SS_TACHO_NOT_CREDIBLE) == 0U)
     {
@@ -1427,7 +1366,16 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
         s->age_us = ra;
     }
     s->status = ((st[0] | (st[1] << 8U)) | ss);
+}
 
+/* The filter's report: its distance and speed intervals (interval_sigma of the scale-free
+   variances and the scales' deterministic share, the allowances); before any measurement the
+   power-up bounds, at rest the tachometers' rest bounds too. */
+static void ins_filter_report(const ins_state_t *s, const odo_params_t *p, const ins_input_t *in, float slack,
+                              bool zupt, odo_report_t *r)
+{
+    float sd_v;
+    int64_t half_um;
     /* + one edge since the newest one and the flank errors of the count's two end edges, of the
        largest wheel the diameter tolerance admits */
     {
@@ -1476,6 +1424,92 @@ odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *
     {
         /* the filter's interval */
     }
+}
+
+odo_status_t ins_step(ins_state_t *s, const odo_params_t *p, const ins_input_t *in, odo_report_t *r)
+{
+    uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
+    uint32_t ss = 0U;
+    bool used_any = false;
+    bool all_still = true;
+    bool zupt = false;
+    bool radar_used = false;
+    uint32_t i;
+    float dt;
+    float len = 0.0f;
+    float slack = 0.0f;
+    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
+                                            (in != NULL) ? in->dt_us : 0U);
+    if (rc != ODO_OK)
+    {
+        return rc;
+    }
+    dt = (float)in->dt_us * 1.0e-6f;
+    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
+    if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
+    {
+        ins_powerup(s, p, in, dt);
+        for (i = 0U; i < ODO_TACHO_MAX; i++)
+        {
+            st[i] |= ODO_SS_TACHO_NOT_CREDIBLE;
+        }
+    }
+    else
+    {
+        if (!s->measured)
+        {
+            ins_first_measurement(s, in);
+        }
+        ins_propagate(s, in, dt, s->still && all_still, all_still);
+        /* first-order low-pass of the acceleration (backward Euler, stable for any dt) */
+        s->a_mean_mps2 += (dt / (ODO_CFG_REST_ACCEL_TAU_S + dt)) * (s->a - s->a_mean_mps2);
+        for (i = 0U; i < ODO_TACHO_MAX; i++)
+        {
+            if (ins_wheel(s, in, i, p->wheel_diameter_tolerance, &st[i]))
+            {
+                used_any = true;
+            }
+        }
+        if ((!used_any) && (!all_still) && ins_wheel_judged(in))
+        {
+            /* a turning wheel was judged and none taken: what the wheels last showed is no
+               longer the train's speed, the INS's own interval is (a rest taken minutes before,
+               then wheels slipping and refused while the train rolled back at 9 m/s: when they
+               locked, the stale 0 of that rest made them rest at once, falsify r000076 of seed
+               15) */
+            s->v_wheel_last_mps = algo_absf(s->v) +
+                                  (s->prm.interval_sigma * algo_sqrt_upper(s->P[INS_V][INS_V]));
+        }
+        zupt = ins_rest_step(s, in, p, dt, all_still, used_any);
+        if (in->radar_ok)
+        {
+            radar_used = ins_radar(s, in);
+            if (!radar_used)
+            {
+                ss |= ODO_SS_RADAR_NOT_USED;
+            }
+        }
+        if (radar_used)
+        {
+            s->radar_idle_us = 0U;
+        }
+        else
+        {
+            s->radar_idle_us = ((0xFFFFFFFFU - s->radar_idle_us) > in->dt_us) ? (s->radar_idle_us + in->dt_us)
+                                                                             : 0xFFFFFFFFU;
+        }
+        if ((in->balise != NULL) && in->balise->pending)
+        {
+            ins_balise(s, in->balise, in->balise_age_us, p->wheel_diameter_tolerance, &ss);
+        }
+    }
+
+    ins_brake_doubt_update(s, in, st, zupt);
+
+    /* report */
+    ins_mode_age(s, in, st, ss, used_any, all_still, zupt, radar_used);
+
+    ins_filter_report(s, p, in, slack, zupt, r);
     ins_brake_bound(s, in, r);
     ins_carry_report(s, in, dt, (s->mode & ODO_MODE_DEAD_RECKONING) != 0U, zupt, r);
     r->a_mps2 = s->a;
