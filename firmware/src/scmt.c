@@ -480,131 +480,81 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, 
     s->under_um += algo_ceil_um((0.5f * (hi0 + s->v_max) * dt) - d_est);
 }
 
-odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, odo_report_t *r)
+/* A step in dead reckoning: an axle back in the carried interval for ODO_CFG_RECOVER_STEPS
+   takes the speed again, rest ends it, or the interval is carried on. */
+static void scmt_dr_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in,
+                         const bool cred[ODO_TACHO_MAX], bool disagree, bool all_still, float dt, float slack)
 {
-    uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
-    bool cred[ODO_TACHO_MAX];
-    bool disagree = false;
-    bool all_still = true;
-    bool calib_open;
-    int32_t sel;
     uint32_t i;
-    float dt;
-    float len = 0.0f;
-    float slack = 0.0f;
-    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
-                                            (in != NULL) ? in->dt_us : 0U);
-    if (rc != ODO_OK)
-    {
-        return rc;
-    }
-    dt = (float)in->dt_us * 1.0e-6f;
-    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
+    int32_t back = SCMT_NONE;
+    bool near_rest = true;
     for (i = 0U; i < ODO_TACHO_MAX; i++)
     {
-        cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
-    }
-    sel = scmt_select(s, in, cred, st, &disagree);
-    /* a calibration window stays open only through steps that qualify (below); any other
-       step breaks it, and the kept offset stays */
-    calib_open = s->calib_run;
-    s->calib_run = false;
-
-    if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
-    {
-        scmt_powerup(s, p, in, dt);
-    }
-    else if (s->dead_reckoning)
-    {
-        int32_t back = SCMT_NONE;
-        bool near_rest = true;
-        for (i = 0U; i < ODO_TACHO_MAX; i++)
+        const float v = in->axle[i].v_mps;
+        const bool inside = (v >= s->v_min) && (v <= s->v_max);
+        const bool moving = ((in->axle[i].status & ODO_SS_TACHO_STANDSTILL) == 0U);
+        /* A locked wheel (at rest or dithering about one edge) reads about 0, which the
+           carried interval admits once it reaches 0: an axle that slow is evidence of
+           rest only with a quiet accelerometer (below), never of rolling. */
+        const bool rolling = moving && (algo_absf(v) >= ODO_CFG_RECOVER_MIN_MPS);
+        s->recover_n[i] = (cred[i] && inside && rolling && (!disagree)) ? (s->recover_n[i] + 1U) : 0U;
+        if ((s->recover_n[i] >= ODO_CFG_RECOVER_STEPS) && (back == SCMT_NONE))
         {
-            const float v = in->axle[i].v_mps;
-            const bool inside = (v >= s->v_min) && (v <= s->v_max);
-            const bool moving = ((in->axle[i].status & ODO_SS_TACHO_STANDSTILL) == 0U);
-            /* A locked wheel (at rest or dithering about one edge) reads about 0, which the
-               carried interval admits once it reaches 0: an axle that slow is evidence of
-               rest only with a quiet accelerometer (below), never of rolling. */
-            const bool rolling = moving && (algo_absf(v) >= ODO_CFG_RECOVER_MIN_MPS);
-            s->recover_n[i] = (cred[i] && inside && rolling && (!disagree)) ? (s->recover_n[i] + 1U) : 0U;
-            if ((s->recover_n[i] >= ODO_CFG_RECOVER_STEPS) && (back == SCMT_NONE))
-            {
-                back = (int32_t)i;
-            }
-            if ((algo_absf(in->axle[i].v_lo_mps) >= ODO_CFG_RECOVER_MIN_MPS) ||
-                (algo_absf(in->axle[i].v_hi_mps) >= ODO_CFG_RECOVER_MIN_MPS))
-            {
-                near_rest = false;
-            }
+            back = (int32_t)i;
         }
-        /* rest: wheels (about) still, the carried interval admits rest, and the
-           accelerometer says so too: quiet, and the speed dead-reckoned with it has come to
-           rest (within the still axles' rest bound). A quiet accelerometer alone is no rest:
-           on a gradient a train on locked wheels decelerates by g (mu - gradient) only, zero
-           where the gradient is as steep as the sliding adhesion (falsify r000041 of seed 15:
-           36.8 permille, sliding back at 1.7-2.5 m/s on still wheels, taken as rest). Without
-           an accelerometer the carried interval itself must be near rest. */
+        if ((algo_absf(in->axle[i].v_lo_mps) >= ODO_CFG_RECOVER_MIN_MPS) ||
+            (algo_absf(in->axle[i].v_hi_mps) >= ODO_CFG_RECOVER_MIN_MPS))
         {
-            bool grow;
-            float rest_lo;
-            float rest_hi;
-            bool admits_rest;
-            bool quiet;
-            algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &rest_lo, &rest_hi, &grow);
-            admits_rest = (s->v_min <= 0.0f) && (s->v_max >= 0.0f);
-            quiet = in->imu_ok ? ((algo_absf(in->accel_x_mps2 - s->a_offset) < ODO_CFG_STILL_ACCEL_MPS2) &&
-                                   (s->v_est >= rest_lo) && (s->v_est <= rest_hi))
-                                : ((s->v_max <= ODO_CFG_RECOVER_MIN_MPS) && (s->v_min >= -ODO_CFG_RECOVER_MIN_MPS));
-            s->still_n = ((all_still || near_rest) && admits_rest && quiet) ? (s->still_n + 1U) : 0U;
-        }
-        if (back != SCMT_NONE)
-        {
-            scmt_measured(s, p, in, (uint32_t)back);
-            s->dead_reckoning = false;
-        }
-        else if (s->still_n >= ODO_CFG_STILL_STEPS)
-        {
-            s->dead_reckoning = false;
-            s->v_est = 0.0f;
-            s->v_min = in->axle[0].v_lo_mps;
-            s->v_max = in->axle[0].v_hi_mps;
-            s->a_est = 0.0f;
-            s->last_axle = SCMT_NONE;
-        }
-        else
-        {
-            scmt_dead_reckon(s, in, dt, slack, p);
+            near_rest = false;
         }
     }
-    else if (sel != SCMT_NONE)
+    /* rest: wheels (about) still, the carried interval admits rest, and the
+       accelerometer says so too: quiet, and the speed dead-reckoned with it has come to
+       rest (within the still axles' rest bound). A quiet accelerometer alone is no rest:
+       on a gradient a train on locked wheels decelerates by g (mu - gradient) only, zero
+       where the gradient is as steep as the sliding adhesion (falsify r000041 of seed 15:
+       36.8 permille, sliding back at 1.7-2.5 m/s on still wheels, taken as rest). Without
+       an accelerometer the carried interval itself must be near rest. */
     {
-        s->measured = true;
-        scmt_measured(s, p, in, (uint32_t)sel);
-        if (in->imu_ok && cred[0] && cred[1] && (!disagree))
-        {
-            s->calib_run = calib_open;
-            scmt_calibrate_offset(s, p, in, dt);
-        }
+        bool grow;
+        float rest_lo;
+        float rest_hi;
+        bool admits_rest;
+        bool quiet;
+        algo_powerup_bounds(in->axle, p->wheel_diameter_tolerance, &rest_lo, &rest_hi, &grow);
+        admits_rest = (s->v_min <= 0.0f) && (s->v_max >= 0.0f);
+        quiet = in->imu_ok ? ((algo_absf(in->accel_x_mps2 - s->a_offset) < ODO_CFG_STILL_ACCEL_MPS2) &&
+                               (s->v_est >= rest_lo) && (s->v_est <= rest_hi))
+                            : ((s->v_max <= ODO_CFG_RECOVER_MIN_MPS) && (s->v_min >= -ODO_CFG_RECOVER_MIN_MPS));
+        s->still_n = ((all_still || near_rest) && admits_rest && quiet) ? (s->still_n + 1U) : 0U;
+    }
+    if (back != SCMT_NONE)
+    {
+        scmt_measured(s, p, in, (uint32_t)back);
+        s->dead_reckoning = false;
+    }
+    else if (s->still_n >= ODO_CFG_STILL_STEPS)
+    {
+        s->dead_reckoning = false;
+        s->v_est = 0.0f;
+        s->v_min = in->axle[0].v_lo_mps;
+        s->v_max = in->axle[0].v_hi_mps;
+        s->a_est = 0.0f;
+        s->last_axle = SCMT_NONE;
     }
     else
     {
-        if (s->measured)
-        {
-            scmt_enter_dr(s, in);
-        }
-        else
-        {
-            /* a measured axle exists but is not credible: carry the power-up interval */
-            s->dr_sign = 0;
-            s->dead_reckoning = true;
-            s->still_n = 0U;
-        }
-        s->measured = true;
         scmt_dead_reckon(s, in, dt, slack, p);
     }
+}
 
-    /* report */
+/* The report of the step: mode bits, the axles' status, standstill and direction, and the
+   intervals (with the creep the other way of a dead reckoning that may have come to rest). */
+static void scmt_report(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, uint32_t st[ODO_TACHO_MAX],
+                        const bool cred[ODO_TACHO_MAX], bool disagree, bool all_still, float slack, float len,
+                        odo_report_t *r)
+{
+    uint32_t i;
     s->mode = s->measured ? 0U : ODO_MODE_NO_MOTION_DATA;
     if ((!s->dead_reckoning) && (s->last_axle >= 0))
     {
@@ -669,5 +619,73 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
     r->age_us = s->age_us;
     r->sensor_status = s->status;
     r->mode = s->mode;
+}
+
+odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, odo_report_t *r)
+{
+    uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
+    bool cred[ODO_TACHO_MAX];
+    bool disagree = false;
+    bool all_still = true;
+    bool calib_open;
+    int32_t sel;
+    uint32_t i;
+    float dt;
+    float len = 0.0f;
+    float slack = 0.0f;
+    const odo_status_t rc = algo_check_step((s != NULL) && (in != NULL) && (r != NULL), p,
+                                            (in != NULL) ? in->dt_us : 0U);
+    if (rc != ODO_OK)
+    {
+        return rc;
+    }
+    dt = (float)in->dt_us * 1.0e-6f;
+    algo_scan_axles(in->axle, st, &all_still, &len, &slack);
+    for (i = 0U; i < ODO_TACHO_MAX; i++)
+    {
+        cred[i] = scmt_axle_plausible(s, in, i, &st[i]);
+    }
+    sel = scmt_select(s, in, cred, st, &disagree);
+    /* a calibration window stays open only through steps that qualify (below); any other
+       step breaks it, and the kept offset stays */
+    calib_open = s->calib_run;
+    s->calib_run = false;
+
+    if ((!s->measured) && (!in->axle[0].measured) && (!in->axle[1].measured))
+    {
+        scmt_powerup(s, p, in, dt);
+    }
+    else if (s->dead_reckoning)
+    {
+        scmt_dr_step(s, p, in, cred, disagree, all_still, dt, slack);
+    }
+    else if (sel != SCMT_NONE)
+    {
+        s->measured = true;
+        scmt_measured(s, p, in, (uint32_t)sel);
+        if (in->imu_ok && cred[0] && cred[1] && (!disagree))
+        {
+            s->calib_run = calib_open;
+            scmt_calibrate_offset(s, p, in, dt);
+        }
+    }
+    else
+    {
+        if (s->measured)
+        {
+            scmt_enter_dr(s, in);
+        }
+        else
+        {
+            /* a measured axle exists but is not credible: carry the power-up interval */
+            s->dr_sign = 0;
+            s->dead_reckoning = true;
+            s->still_n = 0U;
+        }
+        s->measured = true;
+        scmt_dead_reckon(s, in, dt, slack, p);
+    }
+
+    scmt_report(s, p, in, st, cred, disagree, all_still, slack, len, r);
     return ODO_OK;
 }
