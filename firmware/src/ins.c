@@ -577,7 +577,8 @@ static float ins_axle_gate(const ins_state_t *s, const ins_input_t *in, uint32_t
 /* The side checks of wheel i (a candidate: usable, its acceleration plausible): the slide and
    slip gate of the phase, the other axle's judgement, and a wheel beyond its gate judged by the
    specific force. false: refused (its flag in *st). */
-static bool ins_wheel_sides(const ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st)
+static bool ins_wheel_sides(const ins_state_t *s, const ins_input_t *in, uint32_t i, float tol_d, uint32_t *st,
+                            bool *beyond)
 {
     const git_meas_t *m = &in->axle[i];
     const ins_params_t *q = &s->prm;
@@ -662,7 +663,8 @@ static bool ins_wheel_sides(const ins_state_t *s, const ins_input_t *in, uint32_
        ODO_CFG_STILL_ACCEL_MPS2 (noise, running resistance), or where the other axle,
        healthy and turning, reads the same within the axle gate; otherwise the INS
        dead-reckons, inside its carried report. */
-    if (cand && in->imu_ok && (algo_absf(nu) > tol))
+    *beyond = algo_absf(nu) > tol;
+    if (cand && in->imu_ok && (*beyond))
     {
         const int32_t force = ins_force_phase(s, in, m->dir);
         const float over = nu * (float)m->dir; /* > 0: the wheel reads faster than the filter */
@@ -693,6 +695,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     const ins_params_t *q = &s->prm;
     const uint32_t ki = INS_K0 + i;
     bool used = false;
+    bool beyond = false;
     bool cand = ins_axle_usable(m);
     /* The wheel's acceleration against the INS's, while the INS's is one a train can have
        (ODO_CFG_ADHESION_ACCEL_MPS2 and gravity on the steepest gradient). Beyond that it is
@@ -713,7 +716,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
     }
     if (cand)
     {
-        cand = ins_wheel_sides(s, in, i, tol_d, st);
+        cand = ins_wheel_sides(s, in, i, tol_d, st, &beyond);
     }
     if (cand)
     {
@@ -723,7 +726,13 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
         const float sig = ins_wheel_sigma(q, m);
         const float nu = m->v_mps - pred;
         h[INS_V] = inv;
-        h[ki] = -pred * inv;
+        /* the scale's effect on the reading, -v / (1 + k)^2, at the prediction; for a wheel
+           beyond its gate (taken against a wide interval) at the reading itself, near which
+           the update puts the speed: at the prediction it made the scale's share of the
+           interval that of a speed 5 times too low (a wheel 18.5 % larger than configured,
+           tolerance 18.5 %, taken at 27 m/s against -4.9: the interval's edge 2.5 m/s from the
+           reading, the truth 5 m/s; falsify r000152 of the 240-run search) */
+        h[ki] = -(beyond ? m->v_mps : pred) * inv;
         if ((s->recover[i] < ODO_CFG_RECOVER_STEPS) && (((s->a_hold * s->v) > 0.0f) || s->locked[i]))
         {
             /* a wheel that slipped in traction, or was still while the train was not taken to
