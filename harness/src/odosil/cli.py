@@ -21,6 +21,7 @@ import sqlite3
 import sys
 import threading
 from pathlib import Path
+from typing import Any
 
 from odosil import __version__, falsify as F, paths, scoring
 from odosil.bench import run_benchmarks
@@ -346,7 +347,19 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Exit status: 0 passed, 1 a scored criterion failed, 2 bad input or usage.")
     p.add_argument("--version", action="version", version=f"odosil {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    _add_run_parser(sub)
+    _add_replay_parser(sub)
+    _add_campaign_parser(sub)
+    _add_falsify_parser(sub)
+    _add_bench_parser(sub)
+    _add_vectors_parser(sub)
+    _add_validate_parser(sub)
+    _add_scenario_reference_parser(sub)
+    return p
 
+
+def _add_run_parser(sub: Any) -> None:
+    """``odosil run`` and its arguments."""
     r = sub.add_parser("run", help="run and score one scenario")
     r.add_argument("scenario", metavar="SCENARIO", nargs="?", help="scenario YAML file")
     r.add_argument("--campaign", metavar="FILE",
@@ -378,6 +391,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "if the run fails, or none (DIR/kept.json has their SHA-256)")
     r.set_defaults(func=_cmd_run)
 
+
+def _add_replay_parser(sub: Any) -> None:
+    """``odosil replay`` and its arguments."""
     rp = sub.add_parser("replay", help="replay a recording into the firmware")
     rp.add_argument("recording", nargs="?", metavar="RECORDING",
                     help="CAN log, LCM log or importer format file")
@@ -397,6 +413,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="list the installed importer plugins and exit")
     rp.set_defaults(func=_cmd_replay)
 
+
+def _add_campaign_parser(sub: Any) -> None:
+    """``odosil campaign`` and its arguments."""
     c = sub.add_parser("campaign", help="run a campaign of scenarios")
     c.add_argument("campaign", metavar="CAMPAIGN", help="campaign YAML file")
     c.add_argument("--out", required=True, metavar="DIR", help="campaign folder")
@@ -422,6 +441,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "result.json, trace.npz and the command that re-creates it")
     c.set_defaults(func=_cmd_campaign)
 
+
+def _add_falsify_parser(sub: Any) -> None:
+    """``odosil falsify`` and its arguments."""
     f = sub.add_parser("falsify", help="search a scenario space for a safe-interval "
                        "violation (docs/falsification.md)")
     f.add_argument("space", metavar="SPACE", nargs="?", help="scenario space YAML file "
@@ -449,12 +471,18 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--reason", metavar="TEXT", help="--promote: the blessing's reason")
     f.set_defaults(func=_cmd_falsify)
 
+
+def _add_bench_parser(sub: Any) -> None:
+    """``odosil bench`` and its arguments."""
     b = sub.add_parser("bench", help="measure the bench's speed")
     b.add_argument("names", nargs="*", metavar="NAME", help="benchmarks (default: all)")
     b.add_argument("--out", default="out/bench.json", metavar="FILE",
                    help="JSON file of the figures (default: out/bench.json)")
     b.set_defaults(func=_cmd_bench)
 
+
+def _add_vectors_parser(sub: Any) -> None:
+    """``odosil vectors`` and its arguments."""
     v = sub.add_parser("vectors", help="check or re-record the golden vectors")
     v.add_argument("action", choices=("check", "bless"),
                    help="check: replay every vector into the current firmware and compare "
@@ -470,6 +498,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="bless: date of the blessing (default: today)")
     v.set_defaults(func=_cmd_vectors)
 
+
+def _add_validate_parser(sub: Any) -> None:
+    """``odosil validate`` and its arguments."""
     va = sub.add_parser("validate", help="run the plant's validation suite and write its report "
                         "(tool-qualification evidence, EN 50128 6.7, class T3)")
     va.add_argument("--out", required=True, metavar="DIR",
@@ -479,6 +510,9 @@ def build_parser() -> argparse.ArgumentParser:
                          "gtest names, Velim, curve-1800; default all)")
     va.set_defaults(func=_cmd_validate)
 
+
+def _add_scenario_reference_parser(sub: Any) -> None:
+    """``odosil scenario-reference`` and its arguments."""
     s = sub.add_parser("scenario-reference",
                        help="write docs/scenario-reference.md from the scenario schema")
     s.add_argument("--out", metavar="FILE", help="output file, - for stdout "
@@ -486,7 +520,6 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--check", action="store_true",
                    help="exit 1 if the file differs from what would be written")
     s.set_defaults(func=_cmd_scenario_reference)
-    return p
 
 
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)

@@ -468,6 +468,27 @@ def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> di
     reset indices.
     """
     p = f"{algorithm}."
+    n, mode = _check_score_columns(trace, algorithm)
+    resets = reset_indices(trace, algorithm, n)
+    tally = _Tally()
+    steps = _TimeSteps(trace, n)
+    off = (0.0, 0.0, 0.0)  # s_true, d_est, path at the last reset before the chunk
+    for i0 in range(0, n, CHUNK):
+        i1 = min(n, i0 + CHUNK)
+        t, dt = steps.chunk(i0, i1)
+        c = {key: _rows(trace, key, i0, i1) for key in (
+            "path_true_m", "v_true_mps", "s_true_m", p + "v_est_mps", p + "v_min_mps",
+            p + "v_max_mps", p + "age_s", p + "d_est_m", p + "d_min_m", p + "d_max_m")}
+        init = tally.initialisation(mode, i0, i1, t.size)
+        rel, off = _chunk_since_reset(resets, i0, i1, c, p, off)
+        tally.add(c, p, rel, init, dt)
+    return tally.record(scenario, algorithm, n, mode)
+
+
+def _check_score_columns(trace: dict[str, Any], algorithm: str) -> tuple[int, Any]:
+    """The number of cycles of ``trace`` and its ``ALGO.mode`` column (or None), every
+    column score_run reads checked for its length."""
+    p = f"{algorithm}."
     n = _check_column(trace, "t_s", None)
     for key in ("path_true_m", "v_true_mps", p + "v_est_mps", p + "v_min_mps",
                 p + "v_max_mps", p + "age_s"):
@@ -482,149 +503,169 @@ def score_run(trace: dict[str, np.ndarray], algorithm: str, scenario: str) -> di
     if n_s != n:
         raise ValueError(f"trace['s_true_m']: expected {n} values (one per cycle), "
                          f"got {n_s}")
-    resets = reset_indices(trace, algorithm, n)
+    return n, mode
 
-    speed_err, speed_ratio, dist_err, dist_ratio, hw_ratio, age_max = (
-        _Max(), _Max(), _Max(), _Max(), _Max(), _Max())
-    time_outside = duration = init_s = 0.0
-    scored_count = v_in = d_in = 0
-    final_error = None
-    last_path = 0.0
-    still_init = True
-    prev_t: float | None = None
-    first_dt: float | None = None
-    off = (0.0, 0.0, 0.0)  # s_true, d_est, path at the last reset before the chunk
-    for i0 in range(0, n, CHUNK):
-        i1 = min(n, i0 + CHUNK)
-        t = _rows(trace, "t_s", i0, i1)
+
+class _TimeSteps:
+    """The time base read chunk by chunk: each chunk's times and the time step of each of
+    its cycles (the first cycle's step is the second's), checked finite and increasing."""
+
+    def __init__(self, trace: dict[str, Any], n: int) -> None:
+        self.trace, self.n = trace, n
+        self.prev_t: float | None = None
+
+    def chunk(self, i0: int, i1: int) -> tuple[np.ndarray, np.ndarray]:
+        t = _rows(self.trace, "t_s", i0, i1)
+        prev_t = self.prev_t
         steps = np.diff(t) if prev_t is None else np.diff(np.concatenate(([prev_t], t)))
         if not np.all(np.isfinite(t)) or np.any(steps <= 0):
             raise ValueError("trace['t_s']: expected finite, strictly increasing times")
         if prev_t is None:
-            if steps.size == 0 and n > 1:  # a first chunk of one row: the second's step
-                second = _rows(trace, "t_s", 1, 2)
+            if steps.size == 0 and self.n > 1:  # a first chunk of one row: the second's step
+                second = _rows(self.trace, "t_s", 1, 2)
                 steps_1 = second - t
                 first_dt = float(steps_1[0])
             else:
                 first_dt = float(steps[0]) if steps.size else 0.0
-            dt = np.concatenate(([first_dt], steps)) if n > 1 else np.zeros(t.size)
+            dt = np.concatenate(([first_dt], steps)) if self.n > 1 else np.zeros(t.size)
         else:
             dt = steps
-        prev_t = float(t[-1])
+        self.prev_t = float(t[-1])
+        return t, dt
 
-        path = _rows(trace, "path_true_m", i0, i1)
-        v_true = _rows(trace, "v_true_mps", i0, i1)
-        v_est = _rows(trace, p + "v_est_mps", i0, i1)
-        v_min = _rows(trace, p + "v_min_mps", i0, i1)
-        v_max = _rows(trace, p + "v_max_mps", i0, i1)
-        age = _rows(trace, p + "age_s", i0, i1)
-        s_true = _rows(trace, "s_true_m", i0, i1)
-        d_est = _rows(trace, p + "d_est_m", i0, i1)
-        d_min = _rows(trace, p + "d_min_m", i0, i1)
-        d_max = _rows(trace, p + "d_max_m", i0, i1)
 
-        if mode is None or not still_init:
-            init = np.zeros(t.size, dtype=bool)
+def _chunk_since_reset(resets: np.ndarray, i0: int, i1: int, c: dict[str, np.ndarray],
+                       p: str, off: tuple) -> tuple[dict[str, np.ndarray], tuple]:
+    """Distances of rows i0..i1 since the last reset (see distance_since_reset): rel_s
+    (path), d_true, rel_est, rel_min, rel_max; and the offsets carried to the next chunk."""
+    path, s_true, d_est = c["path_true_m"], c["s_true_m"], c[p + "d_est_m"]
+    d_min, d_max = c[p + "d_min_m"], c[p + "d_max_m"]
+    if not resets.size:
+        return {"rel_s": path, "d_true": s_true, "rel_est": d_est, "rel_min": d_min,
+                "rel_max": d_max}, off
+    pos = np.searchsorted(resets, np.arange(i0, i1), side="right") - 1
+    ref = np.where(pos >= 0, resets[np.clip(pos, 0, None)], -1)
+    here = ref >= i0
+    r = np.clip(ref - i0, 0, None)
+    o_true = np.where(here, s_true[r], np.where(ref >= 0, off[0], 0.0))
+    o_est = np.where(here, d_est[r], np.where(ref >= 0, off[1], 0.0))
+    o_path = np.where(here, path[r], np.where(ref >= 0, off[2], 0.0))
+    if ref[-1] >= 0:
+        off = (float(o_true[-1]), float(o_est[-1]), float(o_path[-1]))
+    return {"rel_s": path - o_path, "d_true": s_true - o_true, "rel_est": d_est - o_est,
+            "rel_min": d_min - o_est, "rel_max": d_max - o_est}, off
+
+
+class _Tally:
+    """What score_run gathers over the chunks, and the record it makes of it."""
+
+    def __init__(self) -> None:
+        self.speed_err, self.speed_ratio, self.dist_err, self.dist_ratio = (
+            _Max(), _Max(), _Max(), _Max())
+        self.hw_ratio, self.age_max = _Max(), _Max()
+        self.time_outside = self.duration = self.init_s = 0.0
+        self.scored_count = self.v_in = self.d_in = 0
+        self.final_error: float | None = None
+        self.last_path = 0.0
+        self.still_init = True
+
+    def initialisation(self, mode: Any, i0: int, i1: int, size: int) -> np.ndarray:
+        """The chunk's cycles of the leading MODE_NO_MOTION_DATA run (power-up)."""
+        if mode is None or not self.still_init:
+            init = np.zeros(size, dtype=bool)
         else:
             flagged = (np.asarray(mode[i0:i1]).astype(np.int64) & MODE_NO_MOTION_DATA) != 0
             init = np.cumprod(flagged).astype(bool)  # only the leading run counts
         if init.size:
-            still_init = still_init and bool(init[-1])
+            self.still_init = self.still_init and bool(init[-1])
+        return init
 
-        # distances since the last reset (see distance_since_reset)
-        if resets.size:
-            pos = np.searchsorted(resets, np.arange(i0, i1), side="right") - 1
-            ref = np.where(pos >= 0, resets[np.clip(pos, 0, None)], -1)
-            here = ref >= i0
-            r = np.clip(ref - i0, 0, None)
-            o_true = np.where(here, s_true[r], np.where(ref >= 0, off[0], 0.0))
-            o_est = np.where(here, d_est[r], np.where(ref >= 0, off[1], 0.0))
-            o_path = np.where(here, path[r], np.where(ref >= 0, off[2], 0.0))
-            if ref[-1] >= 0:
-                off = (float(o_true[-1]), float(o_est[-1]), float(o_path[-1]))
-            rel_s, d_true = path - o_path, s_true - o_true
-            rel_est, rel_min, rel_max = d_est - o_est, d_min - o_est, d_max - o_est
-        else:
-            rel_s, d_true, rel_est, rel_min, rel_max = path, s_true, d_est, d_min, d_max
-
+    def add(self, c: dict[str, np.ndarray], p: str, rel: dict[str, np.ndarray],
+            init: np.ndarray, dt: np.ndarray) -> None:
+        v_true, v_est = c["v_true_mps"], c[p + "v_est_mps"]
         with np.errstate(invalid="ignore", divide="ignore"):
             # Speed, §5.3.1.2
             e_v_kmh = (v_est - v_true) * KMH_PER_MPS
             allowed_v = allowed_speed_error_kmh(np.abs(v_true) * KMH_PER_MPS)
             ratio_v = np.abs(e_v_kmh) / allowed_v
             outside_v = ~(ratio_v <= 1.0) & ~init  # not computable counts as outside
-            v_contained = contained(v_min, v_true, v_max)
+            v_contained = contained(c[p + "v_min_mps"], v_true, c[p + "v_max_mps"])
             scored_v = ~init
 
             # Distance, §5.3.1.1
+            rel_est, d_true = rel["rel_est"], rel["d_true"]
             e_d = rel_est - d_true
-            allowed_d = allowed_distance_error_m(rel_s)
+            allowed_d = allowed_distance_error_m(rel["rel_s"])
             ratio_d = np.abs(e_d) / allowed_d
-            d_contained = contained(rel_min, d_true, rel_max)
-            halfwidth = np.maximum(rel_max - rel_est, rel_est - rel_min)
+            d_contained = contained(rel["rel_min"], d_true, rel["rel_max"])
+            halfwidth = np.maximum(rel["rel_max"] - rel_est, rel_est - rel["rel_min"])
             ratio_hw = halfwidth / allowed_d
 
-        speed_err.add(np.abs(e_v_kmh[scored_v]))
-        speed_ratio.add(ratio_v[scored_v])
-        time_outside += float(np.sum(dt[outside_v]))
-        scored_count += int(np.count_nonzero(scored_v))
-        v_in += int(np.count_nonzero(v_contained[scored_v]))
-        dist_err.add(np.abs(e_d))
-        dist_ratio.add(ratio_d)
-        d_in += int(np.count_nonzero(d_contained))
-        hw_ratio.add(ratio_hw)
-        init_s += float(np.sum(dt[init]))
-        age_max.add(age[~init])
-        duration += float(np.sum(dt))
-        final_error = _finite(e_d[-1])
-        last_path = float(path[-1])
+        self.speed_err.add(np.abs(e_v_kmh[scored_v]))
+        self.speed_ratio.add(ratio_v[scored_v])
+        self.time_outside += float(np.sum(dt[outside_v]))
+        self.scored_count += int(np.count_nonzero(scored_v))
+        self.v_in += int(np.count_nonzero(v_contained[scored_v]))
+        self.dist_err.add(np.abs(e_d))
+        self.dist_ratio.add(ratio_d)
+        self.d_in += int(np.count_nonzero(d_contained))
+        self.hw_ratio.add(ratio_hw)
+        self.init_s += float(np.sum(dt[init]))
+        self.age_max.add(c[p + "age_s"][~init])
+        self.duration += float(np.sum(dt))
+        self.final_error = _finite(e_d[-1])
+        self.last_path = float(c["path_true_m"][-1])
 
-    speed = {
-        "max_abs_error_kmh": speed_err.result(),
-        "max_envelope_ratio": speed_ratio.result(),
-        "time_outside_s": time_outside,
-        "interval_containment": v_in / scored_count if scored_count else None,
-    }
-    speed["pass"] = passes("speed.max_envelope_ratio", speed["max_envelope_ratio"])
+    def record(self, scenario: str, algorithm: str, n: int, mode: Any) -> dict:
+        speed = {
+            "max_abs_error_kmh": self.speed_err.result(),
+            "max_envelope_ratio": self.speed_ratio.result(),
+            "time_outside_s": self.time_outside,
+            "interval_containment": self.v_in / self.scored_count if self.scored_count
+            else None,
+        }
+        speed["pass"] = passes("speed.max_envelope_ratio", speed["max_envelope_ratio"])
 
-    distance = {
-        "max_abs_error_m": dist_err.result(),
-        "max_envelope_ratio": dist_ratio.result(),
-        "final_error_m": final_error if n else None,
-        "pass": False,
-    }
-    distance["pass"] = passes("distance.max_envelope_ratio", distance["max_envelope_ratio"])
+        distance = {
+            "max_abs_error_m": self.dist_err.result(),
+            "max_envelope_ratio": self.dist_ratio.result(),
+            "final_error_m": self.final_error if n else None,
+            "pass": False,
+        }
+        distance["pass"] = passes("distance.max_envelope_ratio",
+                                  distance["max_envelope_ratio"])
 
-    interval = {
-        "containment": d_in / n if n else None,
-        "max_halfwidth_ratio": hw_ratio.result(),
-    }
-    interval["pass"] = (passes("interval.containment", interval["containment"])
-                        and passes("interval.max_halfwidth_ratio",
-                                   interval["max_halfwidth_ratio"]))
+        interval = {
+            "containment": self.d_in / n if n else None,
+            "max_halfwidth_ratio": self.hw_ratio.result(),
+        }
+        interval["pass"] = (passes("interval.containment", interval["containment"])
+                            and passes("interval.max_halfwidth_ratio",
+                                       interval["max_halfwidth_ratio"]))
 
-    max_age = age_max.result()
-    if max_age is not None and init_s > max_age:
-        max_age = init_s
-    all_init = n > 0 and still_init and mode is not None
-    age_section = {"max_age_s": max_age if (n and not all_init) else (init_s or None),
-                   "init_s": init_s}
-    age_section["pass"] = passes("age.max_age_s", age_section["max_age_s"])
+        init_s = self.init_s
+        max_age = self.age_max.result()
+        if max_age is not None and init_s > max_age:
+            max_age = init_s
+        all_init = n > 0 and self.still_init and mode is not None
+        age_section = {"max_age_s": max_age if (n and not all_init) else (init_s or None),
+                       "init_s": init_s}
+        age_section["pass"] = passes("age.max_age_s", age_section["max_age_s"])
 
-    overall = bool(speed["pass"] and distance["pass"] and interval["pass"]
-                   and age_section["pass"])
-    return {
-        "scenario": scenario,
-        "algorithm": algorithm,
-        "pass": overall,
-        "duration_s": duration,
-        "distance_m": last_path if n else 0.0,
-        "speed": speed,
-        "distance": distance,
-        "interval": interval,
-        "age": age_section,
-        "clauses": {fid: fig.clause for fid, fig in FIGURES.items()},
-    }
+        overall = bool(speed["pass"] and distance["pass"] and interval["pass"]
+                       and age_section["pass"])
+        return {
+            "scenario": scenario,
+            "algorithm": algorithm,
+            "pass": overall,
+            "duration_s": self.duration,
+            "distance_m": self.last_path if n else 0.0,
+            "speed": speed,
+            "distance": distance,
+            "interval": interval,
+            "age": age_section,
+            "clauses": {fid: fig.clause for fid, fig in FIGURES.items()},
+        }
 
 
 def failed_figures(record: dict) -> list[str]:

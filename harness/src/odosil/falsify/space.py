@@ -382,18 +382,58 @@ class _Draw:
 
 
 def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
-    """The scenario (a plain dict, as a YAML file holds it) of the point ``trial`` draws."""
+    """The scenario (a plain dict, as a YAML file holds it) of the point ``trial`` draws.
+
+    The questions are asked in a fixed order (the search's parameters are named by it):
+    vehicle, driver, train, track, sensors, faults, CAN faults, wheels, firmware."""
     d = _Draw(trial)
     s = space.data
     sc: dict[str, Any] = {"name": name, "seed": int(seed)}
+    full3d, vehicle = _draw_vehicle(d, s)
+    v0, phases, drive_s, reversals = _draw_driver(d, s)
+    max_s = math.ceil(drive_s + reversals * STOP_ALLOWANCE_S + 10.0)
+    sc["max_duration_s"] = float(max_s)
+    v0_mps = v0 / 3.6
+    reach_m = v0_mps * max_s + 0.5 * A_BOUND_MPS2 * max_s ** 2
+    # A run with a reversal may go back as far as forward: it starts in the middle of a
+    # track twice as long (driver.initial_position_m, the origin of its zones and balises).
+    origin = float(min(5e6, math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0)) \
+        if reversals else 0.0
+    length_m = float(min(1e7, origin + math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0))
+    sc["vehicle"] = vehicle
+    sc["train"] = _draw_train(d, s)
+    track = _draw_track(d, s, full3d, origin, length_m, reach_m)
+    sensors, radar_fitted, gnss_fitted = _draw_sensors(d, s, track, origin)
+    end_s = max(drive_s, 1.0)
+    faults = _draw_sensor_faults(d, s, end_s, radar_fitted, gnss_fitted)
+    if faults:
+        sensors["faults"] = faults
+    can = _draw_can_faults(d, s, end_s)
+    if can:
+        sensors["can"] = {"faults": can}
+    sc["track"] = track
+    sc["driver"] = {"initial_speed_kmh": v0, "phases": phases}
+    if origin:
+        sc["driver"] = {"initial_speed_kmh": v0, "initial_position_m": origin,
+                        "phases": phases}
+    sc["sensors"] = sensors
+    cfg, tol, overrides = _draw_wheels(d, s)
+    vehicle["overrides"] = {"wheelsets": overrides}
+    sc["firmware"] = _draw_firmware(d, s, end_s, cfg, tol)
+    return sc
 
-    # vehicle
+
+def _draw_vehicle(d: _Draw, s: dict) -> tuple[bool, dict]:
     full3d = d.chance("vehicle.full3d", s["vehicle"]["full3d_share"])
     vehicle: dict[str, Any] = {"preset": d.c("vehicle.preset", s["vehicle"]["presets"])}
     if full3d:
         vehicle["model"] = "full3d"
+    return full3d, vehicle
 
-    # driver: phases from the grammar, each ending by its duration (reversal: standstill)
+
+def _draw_driver(d: _Draw, s: dict) -> tuple[float, list, float, int]:
+    """Phases from the grammar, each ending by its duration (reversal: standstill), scaled
+    down to the space's max_drive_s: (initial speed, phases, driving time, reversals)."""
     v0 = _r(d.f("driver.initial_speed_kmh", s["driver"]["initial_speed_kmh"]), 4)
     n_phases = d.i("driver.phases", s["driver"]["phases"])
     phases = []
@@ -423,27 +463,23 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
             ph["until"]["duration_s"] = max(0.001, math.floor(
                 ph["until"]["duration_s"] * scale * 1000.0) / 1000.0)
     drive_s = sum(ph["until"].get("duration_s", 0.0) for ph in phases)
-    max_s = math.ceil(drive_s + reversals * STOP_ALLOWANCE_S + 10.0)
-    sc["max_duration_s"] = float(max_s)
-    v0_mps = v0 / 3.6
-    reach_m = v0_mps * max_s + 0.5 * A_BOUND_MPS2 * max_s ** 2
-    # A run with a reversal may go back as far as forward: it starts in the middle of a
-    # track twice as long (driver.initial_position_m, the origin of its zones and balises).
-    origin = float(min(5e6, math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0)) \
-        if reversals else 0.0
-    length_m = float(min(1e7, origin + math.ceil((reach_m + 1000.0) / 1000.0) * 1000.0))
+    return v0, phases, drive_s, reversals
 
-    # train
+
+def _draw_train(d: _Draw, s: dict) -> dict:
     train = {"trailing_mass_kg": _r(d.f("train.trailing_mass_kg",
                                         s["vehicle"]["trailing_mass_kg"]), 3),
              "trailing_brake_decel_mps2": _r(d.f("train.trailing_brake_decel_mps2",
                                                  s["vehicle"]["trailing_brake_decel_mps2"]), 3)}
     if train["trailing_mass_kg"] > 0:
         train["trailing_davis"] = {"a_N": 4000, "b_N_per_mps": 60, "c_N_per_mps2": 4}
-    sc["vehicle"] = vehicle
-    sc["train"] = train
+    return train
 
-    # track: adhesion and gradient zones, curves, balises
+
+def _draw_track(d: _Draw, s: dict, full3d: bool, origin: float, length_m: float,
+                reach_m: float) -> dict:
+    """Adhesion and gradient zones, a curve (full3d), balises; ``track["length_m"]`` is
+    ``length_m``, or longer to hold the curve."""
     a = s["adhesion"]
     models = [m for m in a["models"] if full3d or m != "hysteretic"] or ["polach"]
     zones = []
@@ -474,44 +510,60 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
                              "adhesion": [z for z in zones if z["from_m"] < length_m]}
     track["gradient"] = [z for z in grads if z["from_m"] < length_m]
     if full3d and d.chance("curves.present", s["curves"]["share"]):
-        c = s["curves"]
-        radius = _r(d.f("curves.radius_m", c["radius_m"]), 4)
-        if d.c("curves.hand", ["left", "right"]) == "right":
-            radius = -radius
-        cant = _r(d.f("curves.cant_mm", c["cant_mm"]), 3)
-        lc = _r(d.f("curves.clothoid_m", c["clothoid_m"]), 4)
-        lr = _r(d.f("curves.circular_m", c["circular_m"]), 4)
-        l0 = _r(origin + d.f("curves.straight_m", c["straight_m"]), 4)
-        used = (l0 if l0 > 0 else 0.0) + 2 * lc + lr
-        elems = ([{"kind": "straight", "length_m": l0}] if l0 > 0 else []) + [
-            {"kind": "clothoid", "length_m": lc, "radius_m": radius, "cant_mm": cant},
-            {"kind": "circular", "length_m": lr, "radius_m": radius, "cant_mm": cant},
-            {"kind": "clothoid", "length_m": lc}]
-        if used < length_m:
-            elems.append({"kind": "straight", "length_m": _r(length_m - used, 9)})
-        else:
-            length_m = track["length_m"] = float(math.ceil(used + 1000.0))
-            elems.append({"kind": "straight", "length_m": _r(length_m - used, 9)})
-        track["horizontal"] = elems
-    b = s["balises"]
-    if d.chance("balises.present", b["share"]):
-        spacing = d.f("balises.spacing_m", b["spacing_m"])
-        first = d.f("balises.first_m", b["first_m"])
-        acc = _r(d.f("balises.accuracy_m", b["accuracy_m"]), 3)
-        reach = min(length_m - 1.0, origin + reach_m)
-        # forward of the start; behind it too where the train may go back (a reversal)
-        ahead = [origin + first + k * spacing for k in range(2000)
-                 if origin + first + k * spacing < reach]
-        behind = [origin - first - k * spacing for k in range(2000)
-                  if origin and origin - first - k * spacing > 1.0]
-        behind = behind[:1000]
-        positions = sorted(behind) + ahead[:2000 - len(behind)]
-        bal = [{"position_m": _r(p, 9), "group_id": i % 65535 + 1, "accuracy_m": acc}
-               for i, p in enumerate(positions)]
-        if bal:
-            track["balises"] = bal
+        _draw_curve(d, s["curves"], origin, track)
+    _draw_balises(d, s["balises"], origin, reach_m, track)
+    return track
 
-    # sensors
+
+def _draw_curve(d: _Draw, c: dict, origin: float, track: dict) -> None:
+    """A curve (straight, clothoid, circular arc, clothoid, straight) on ``track``,
+    lengthened to hold it where it is longer."""
+    length_m = track["length_m"]
+    radius = _r(d.f("curves.radius_m", c["radius_m"]), 4)
+    if d.c("curves.hand", ["left", "right"]) == "right":
+        radius = -radius
+    cant = _r(d.f("curves.cant_mm", c["cant_mm"]), 3)
+    lc = _r(d.f("curves.clothoid_m", c["clothoid_m"]), 4)
+    lr = _r(d.f("curves.circular_m", c["circular_m"]), 4)
+    l0 = _r(origin + d.f("curves.straight_m", c["straight_m"]), 4)
+    used = (l0 if l0 > 0 else 0.0) + 2 * lc + lr
+    elems = ([{"kind": "straight", "length_m": l0}] if l0 > 0 else []) + [
+        {"kind": "clothoid", "length_m": lc, "radius_m": radius, "cant_mm": cant},
+        {"kind": "circular", "length_m": lr, "radius_m": radius, "cant_mm": cant},
+        {"kind": "clothoid", "length_m": lc}]
+    if used < length_m:
+        elems.append({"kind": "straight", "length_m": _r(length_m - used, 9)})
+    else:
+        length_m = track["length_m"] = float(math.ceil(used + 1000.0))
+        elems.append({"kind": "straight", "length_m": _r(length_m - used, 9)})
+    track["horizontal"] = elems
+
+
+def _draw_balises(d: _Draw, b: dict, origin: float, reach_m: float, track: dict) -> None:
+    if not d.chance("balises.present", b["share"]):
+        return
+    length_m = track["length_m"]
+    spacing = d.f("balises.spacing_m", b["spacing_m"])
+    first = d.f("balises.first_m", b["first_m"])
+    acc = _r(d.f("balises.accuracy_m", b["accuracy_m"]), 3)
+    reach = min(length_m - 1.0, origin + reach_m)
+    # forward of the start; behind it too where the train may go back (a reversal)
+    ahead = [origin + first + k * spacing for k in range(2000)
+             if origin + first + k * spacing < reach]
+    behind = [origin - first - k * spacing for k in range(2000)
+              if origin and origin - first - k * spacing > 1.0]
+    behind = behind[:1000]
+    positions = sorted(behind) + ahead[:2000 - len(behind)]
+    bal = [{"position_m": _r(p, 9), "group_id": i % 65535 + 1, "accuracy_m": acc}
+           for i, p in enumerate(positions)]
+    if bal:
+        track["balises"] = bal
+
+
+def _draw_sensors(d: _Draw, s: dict, track: dict, origin: float) -> tuple[dict, bool, bool]:
+    """Tachometers, IMU, radar (its surface zones on ``track``), GNSS: (sensors, radar
+    fitted, GNSS fitted)."""
+    length_m = track["length_m"]
     t = s["tachometers"]
     pair = d.c("tachometers.pair", t["pairs"])
     ws = [int(x) for x in pair.split("-")]
@@ -538,13 +590,16 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         for k in range(d.i("radar.surface_zones", r["surface_zones"])):
             surf.append({"from_m": _r(origin + pos, 7) if k else 0.0,
                          "surface": d.c(f"radar.z{k}.surface", r["surfaces"])})
-            pos += d.f(f"radar.z{k}.stretch_m", a["stretch_m"])
+            pos += d.f(f"radar.z{k}.stretch_m", s["adhesion"]["stretch_m"])
         track["radar_surface"] = [z for z in surf if z["from_m"] < length_m]
     gnss_fitted = d.chance("gnss.present", s["gnss"]["share"])
     if gnss_fitted:
         sensors["gnss"] = {}
+    return sensors, radar_fitted, gnss_fitted
 
-    end_s = max(drive_s, 1.0)
+
+def _draw_sensor_faults(d: _Draw, s: dict, end_s: float, radar_fitted: bool,
+                        gnss_fitted: bool) -> list[dict]:
     fl = s["faults"]
     kinds = [k for k in fl["kinds"]
              if not (k.startswith("radar:") and not radar_fitted)
@@ -573,8 +628,10 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         if kind == "bias_step" and sensor == "radar":
             fault["scale_error"] = _r(d.f(f"faults.f{k}.scale_error", [-0.2, 0.2]), 3)
         faults.append(fault)
-    if faults:
-        sensors["faults"] = faults
+    return faults
+
+
+def _draw_can_faults(d: _Draw, s: dict, end_s: float) -> list[dict]:
     cf = s["can_faults"]
     can = []
     for k in range(d.i("can_faults.count", cf["count"])):
@@ -589,16 +646,12 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
         if kind == "jitter":
             fault["max_jitter_ms"] = _r(d.f(f"can_faults.f{k}.max_jitter_ms", [0.1, 50.0]), 3)
         can.append(fault)
-    if can:
-        sensors["can"] = {"faults": can}
-    sc["track"] = track
-    sc["driver"] = {"initial_speed_kmh": v0, "phases": phases}
-    if origin:
-        sc["driver"] = {"initial_speed_kmh": v0, "initial_position_m": origin,
-                        "phases": phases}
-    sc["sensors"] = sensors
+    return can
 
-    # wheels: configured diameter and tolerance, true diameters inside the tolerance
+
+def _draw_wheels(d: _Draw, s: dict) -> tuple[float, float, dict]:
+    """Configured diameter and tolerance, true diameters inside the tolerance:
+    (configured, tolerance, per-wheelset overrides)."""
     w = s["wheels"]
     cfg = _r(d.f("wheels.configured_diameter_m", w["configured_diameter_m"]), 5)
     tol = _r(d.f("wheels.tolerance", w["tolerance"]), 3)
@@ -611,8 +664,10 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
             rel = d.f(f"wheels.ws{i}.rel", [-1.0, 1.0])
         overrides[i] = {"wheel_diameter_m": _inside(cfg * (1.0 + rel * tol),
                                                     cfg * (1.0 - tol), cfg * (1.0 + tol))}
-    vehicle["overrides"] = {"wheelsets": overrides}
+    return cfg, tol, overrides
 
+
+def _draw_firmware(d: _Draw, s: dict, end_s: float, cfg: float, tol: float) -> dict:
     fw_s = s["firmware"]
     timer_kind = d.c("firmware.timer_start", fw_s["timer_start"])
     if timer_kind == "zero":
@@ -622,11 +677,10 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     else:
         before = d.i("firmware.timer_wrap_in_us", [0, int(end_s * 1e6)])
         timer = WRAP - 1 - before
-    sc["firmware"] = {"cycle_ms": float(d.c("firmware.cycle_ms", fw_s["cycle_ms"])),
-                      "algorithms": list(fw_s["algorithms"]),
-                      "wheel_diameter_m": cfg, "wheel_diameter_tolerance": tol,
-                      "timer_start_us": int(timer)}
-    return sc
+    return {"cycle_ms": float(d.c("firmware.cycle_ms", fw_s["cycle_ms"])),
+            "algorithms": list(fw_s["algorithms"]),
+            "wheel_diameter_m": cfg, "wheel_diameter_tolerance": tol,
+            "timer_start_us": int(timer)}
 
 
 def scenario_yaml(sc: dict) -> str:

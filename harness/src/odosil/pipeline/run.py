@@ -121,12 +121,7 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     try:
-        (tmp / "scenario.yaml").write_bytes(sc.file.read_bytes())
-        write_json(tmp / RECORD_FILE, run_record())
-        write_json(tmp / "scenario.resolved.json", sc.resolved())
-        (tmp / "plant_input.json").write_text(plant_input_json(sc), encoding="utf-8")
-        (tmp / "firmware.params").write_text(firmware_params(sc), encoding="utf-8")
-        versions = tool_versions()
+        versions = _write_inputs(tmp, sc)
         clock.lap("prepare_s")
         if transport == "udpm":  # plant and runner over LCM multicast (transport.py)
             run_udpm_pipeline(tmp, timeout_s=timeout_s, url=lcm_url)
@@ -142,31 +137,8 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
         write_npz(tmp / "trace.npz", trace)
         write_json(tmp / "plant.json", plant_figures(trace))
         clock.lap("trace_s")
-        results = [jsonable(scoring.score_run(trace, algo, sc.name)) for algo in sc.algorithms]
-        meta = {
-            "odosil_version": __version__,
-            "plant_version": versions["plant"],
-            "fw_runner_version": versions["fw_runner"],
-            "fw_compiler": versions["fw_runner"].get("compiler", "unknown"),
-            "fw_flags": versions["fw_runner"].get("flags", "unknown"),
-            "fw_source_revision": source_revision(),
-            "standard": scoring.STANDARD,
-            "standard_issue": scoring.STANDARD_ISSUE,
-            "scenario_file": str(sc.file),
-            "scenario_path": repo_path(sc.file),
-            "scenario_sha256": sc.file_sha256,
-            "plant_sha256": binary_sha256(paths.binary(paths.PLANT)),
-            "fw_runner_sha256": binary_sha256(paths.binary(paths.FW_RUNNER)),
-            "resolved_scenario_sha256": sc.resolved_sha256(),
-            "seed": sc.seed,
-            "cycle_ns": sc.cycle_ns,
-            "algorithms": sc.algorithms,
-        }
-        expected = scoring.compare_expected(results, sc.data.get("expected"))
-        result = {"scenario": sc.name, "pass": all(bool(r.get("pass")) for r in results),
-                  "as_expected": scoring.all_as_expected(expected), "expected": expected,
-                  "results": results, "meta": meta}
-        write_json(tmp / "result.json", result)
+        result = _score(tmp, sc, trace, versions)
+        results, meta, expected = result["results"], result["meta"], result["expected"]
         clock.lap("score_s")
         failed = not result["pass"]
         with_report = policy_keeps(run_report, failed, "run_report")
@@ -206,6 +178,52 @@ def run_scenario(sc: Scenario, out: Path, progress: TextIO | None = None,
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return {**result, "kept": kept}
+
+
+def _write_inputs(tmp: Path, sc: Scenario) -> dict:
+    """The scenario as given and resolved, the run record, the plant input and the
+    firmware parameters, into the staging folder; returns the binaries' versions."""
+    (tmp / "scenario.yaml").write_bytes(sc.file.read_bytes())
+    write_json(tmp / RECORD_FILE, run_record())
+    write_json(tmp / "scenario.resolved.json", sc.resolved())
+    (tmp / "plant_input.json").write_text(plant_input_json(sc), encoding="utf-8")
+    (tmp / "firmware.params").write_text(firmware_params(sc), encoding="utf-8")
+    return tool_versions()
+
+
+def _run_meta(sc: Scenario, versions: dict) -> dict:
+    """result.json's ``meta``: the software that ran, the standard, the scenario."""
+    return {
+        "odosil_version": __version__,
+        "plant_version": versions["plant"],
+        "fw_runner_version": versions["fw_runner"],
+        "fw_compiler": versions["fw_runner"].get("compiler", "unknown"),
+        "fw_flags": versions["fw_runner"].get("flags", "unknown"),
+        "fw_source_revision": source_revision(),
+        "standard": scoring.STANDARD,
+        "standard_issue": scoring.STANDARD_ISSUE,
+        "scenario_file": str(sc.file),
+        "scenario_path": repo_path(sc.file),
+        "scenario_sha256": sc.file_sha256,
+        "plant_sha256": binary_sha256(paths.binary(paths.PLANT)),
+        "fw_runner_sha256": binary_sha256(paths.binary(paths.FW_RUNNER)),
+        "resolved_scenario_sha256": sc.resolved_sha256(),
+        "seed": sc.seed,
+        "cycle_ns": sc.cycle_ns,
+        "algorithms": sc.algorithms,
+    }
+
+
+def _score(tmp: Path, sc: Scenario, trace: dict, versions: dict) -> dict:
+    """Every algorithm scored, against the expected verdicts: result.json, written."""
+    results = [jsonable(scoring.score_run(trace, algo, sc.name)) for algo in sc.algorithms]
+    meta = _run_meta(sc, versions)
+    expected = scoring.compare_expected(results, sc.data.get("expected"))
+    result = {"scenario": sc.name, "pass": all(bool(r.get("pass")) for r in results),
+              "as_expected": scoring.all_as_expected(expected), "expected": expected,
+              "results": results, "meta": meta}
+    write_json(tmp / "result.json", result)
+    return result
 
 
 def error_dir(out: Path) -> Path:

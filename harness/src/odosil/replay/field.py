@@ -502,297 +502,385 @@ def build(rec: Recording, m: Mapping, reference_csv: Path | None = None,
 
     Column-wise (numpy) over the frames; the order check (records further back than
     ``max_backstep_s`` are skipped, nearer ones re-sorted) runs as a loop only when a
-    record goes further back than that."""
-    d = m.data
-    tb = d["time_base"]
-    cycle = m.cycle_ns
-    ft = frame_table(rec.frames)
-    if not (len(ft) or rec.samples or rec.edges):
-        nothing_usable(rec)
-    # recorder times the bench can represent (int64 ns after any time base): beyond them
-    # a time is damage (1e308 once read as "backwards at -9223372036.85 s")
-    frame_ok = np.abs(ft.t_s) <= MAX_RECORDER_TIME_S             # NaN: False
-    for i in np.flatnonzero(~frame_ok)[:MAX_PROBLEMS_SHOWN].tolist():
-        rec.problems.append(Problem("corrupted", ft.where(i), f"frame time {float(ft.t_s[i])!r} s "
-                                    f"is beyond ±{MAX_RECORDER_TIME_S:.0e} s: skipped", 1))
-    if np.count_nonzero(~frame_ok) > MAX_PROBLEMS_SHOWN:
-        rec.problems.append(Problem("corrupted", ft.where(int(np.flatnonzero(~frame_ok)[
-            MAX_PROBLEMS_SHOWN])), f"{np.count_nonzero(~frame_ok) - MAX_PROBLEMS_SHOWN} more "
-            "frames with such times from here on: skipped", 0))
+    record goes further back than that. The steps, in the order their problems are
+    reported, are the methods of :class:`_FieldBuild`."""
+    b = _FieldBuild(rec, m)
+    b.check_recorder_times()
+    b.read_mapping()
+    b.classify_frames()
+    b.check_order()
+    b.export_edges(edge_rec)
+    b.decode_frames()
+    b.take_samples()
+    b.recorded_edges()
+    frames = b.bench_frames()
+    ticks, gaps = b.ticks_and_gaps(frames)
+    edges = b.tachometer_edges(ticks)
+    reference = b.reference(ticks, reference_csv)
+    summary = {"offset_s": b.offset, "drift_ppm": b.drift, "cycles": ticks, **b.counts,
+               "frames_to_firmware": len(frames), "speed_samples": len(b.speed)}
+    return Built(frames, edges, ticks, reference, gaps, summary)
 
-    def time_ok(x: Sample) -> bool:
-        good = math.isfinite(x.t_s) and abs(x.t_s) <= MAX_RECORDER_TIME_S
-        if not good:
-            rec.problems.append(Problem("corrupted", x.where, f"{x.kind} time {x.t_s!r} s "
-                                        f"is beyond ±{MAX_RECORDER_TIME_S:.0e} s: skipped", 1))
-        return good
-    samples = [x for x in rec.samples if time_ok(x)]
-    rec_edges = [x for x in rec.edges if time_ok(x)]
-    drift = tb["drift_ppm"]
-    res = tb["resolution_s"]
-    back_ns = int(round(tb["max_backstep_s"] * 1e9))
-    jump_ns = int(round(tb["max_jump_s"] * 1e9))
-    # the order check runs on a provisional time base; without offset_s the bench's
-    # t = 0 is then the earliest record the check kept
-    first = [float(ft.t_s[frame_ok][0])] if np.any(frame_ok) else []
-    first += [x.t_s for x in samples[:1]] + [x.t_s for x in rec_edges[:1]]
-    offset = tb["offset_s"] if "offset_s" in tb else (first[0] if first else 0.0)
-    sensors = {s["id"]: s for s in d["can"]["sensors"]}
-    source = d["tachometers"]["source"]
-    dbc = None
-    if sensors or source == "pulse_counts":
-        import cantools
-        dbc = cantools.database.load_file(str(m.rel(d["recording"]["dbc"])), strict=False)
-    imu = d["imu"]
-    axes = [(("xyz".index(a[1])), -1.0 if a[0] == "-" else 1.0) for a in imu["axes"]]
-    n_tacho = 0 if source == "none" else len(d["tachometers"]["wheels"])
-    counts = {"frames_read": len(ft), "samples_read": len(rec.samples),
-              "passthrough": 0, "decoded": 0, "edges": 0}
 
-    t_rec = np.where(frame_ok, ft.t_s, offset)
-    t_ns = to_bench_ns_array(t_rec, offset, drift, res)
-    std = ~ft.extended & frame_ok
-    is_sync = std & (ft.id == ID_EXPORT_SYNC)
-    is_edge = std & (ft.id == ID_EXPORT_EDGE)
-    is_pass = std & np.isin(ft.id, list(d["can"]["passthrough"])) & ~is_sync & ~is_edge
-    rest = ~(is_sync | is_edge | is_pass) & frame_ok
-    counters = {c["id"]: (i, c) for i, c in enumerate(d["tachometers"]["counters"])} \
-        if source == "pulse_counts" else {}
-    is_count = rest & np.isin(ft.id, list(counters))
-    rest &= ~is_count
-    is_sens = rest & np.isin(ft.id, list(sensors))
-    rest &= ~is_sens & ~np.isin(ft.id, list(d["can"]["ignore"]))
+class _FieldBuild:
+    """The state of one :func:`build`, step by step (each method one step; its problems
+    appended to the recording's in the order of the steps)."""
 
-    # order check over the export, edge, passthrough and sensor frames, then the samples
-    # (TimeOrder: re-sorted, skipped backwards, damaged times, forward jumps)
-    checked = np.flatnonzero(is_sync | is_edge | is_pass | is_sens | is_count)
-    tc = t_ns[checked]
-    ordered: list[tuple[int, Problem]] = []   # (frame index, problem) in frame order
+    def __init__(self, rec: Recording, m: Mapping) -> None:
+        self.rec = rec
+        self.m = m
+        self.d = m.data
+        self.tb = self.d["time_base"]
+        self.cycle = m.cycle_ns
+        self.ft = frame_table(rec.frames)
+        if not (len(self.ft) or rec.samples or rec.edges):
+            nothing_usable(rec)
 
-    def what(i: int) -> str:
-        return "edge frame" if is_edge[i] else f"frame 0x{int(ft.id[i]):X}"
+    def check_recorder_times(self) -> None:
+        """Recorder times the bench can represent (int64 ns after any time base): beyond
+        them a time is damage (1e308 once read as "backwards at -9223372036.85 s")."""
+        rec, ft = self.rec, self.ft
+        frame_ok = np.abs(ft.t_s) <= MAX_RECORDER_TIME_S             # NaN: False
+        for i in np.flatnonzero(~frame_ok)[:MAX_PROBLEMS_SHOWN].tolist():
+            rec.problems.append(Problem("corrupted", ft.where(i), f"frame time "
+                                        f"{float(ft.t_s[i])!r} s is beyond "
+                                        f"±{MAX_RECORDER_TIME_S:.0e} s: skipped", 1))
+        if np.count_nonzero(~frame_ok) > MAX_PROBLEMS_SHOWN:
+            rec.problems.append(Problem("corrupted", ft.where(int(np.flatnonzero(~frame_ok)[
+                MAX_PROBLEMS_SHOWN])), f"{np.count_nonzero(~frame_ok) - MAX_PROBLEMS_SHOWN} "
+                "more frames with such times from here on: skipped", 0))
 
-    ts = to_bench_ns_array([x.t_s for x in samples], offset, drift, res)
-    seq = TimeOrder(np.concatenate((tc, ts)), back_ns, jump_ns, tb["max_jump_s"],
-                    lambda j: ft.where(int(checked[j])) if j < tc.size else
-                    samples[j - tc.size].where,
-                    lambda j: what(int(checked[j])) if j < tc.size else
-                    f"{samples[j - tc.size].kind} sample")
-    keep, keep_samples = seq.keep[:tc.size], seq.keep[tc.size:]
-    ordered.extend((int(checked[j]), p) for j, p in seq.problems if j < tc.size)
-    sample_problems = [p for j, p in seq.problems if j >= tc.size]
-    et_all = np.asarray([int(x.values[2]) for x in rec_edges], dtype=np.int64)
-    eseq = TimeOrder(et_all, back_ns, jump_ns, tb["max_jump_s"],
-                     lambda j: rec_edges[j].where, lambda j: "tachometer edge")
-    rec_edges = [x for x, k in zip(rec_edges, eseq.keep) if k]
-    if "offset_s" not in tb:                  # t = 0 at the earliest record kept
-        kept_t = np.concatenate((t_rec[checked[keep]], np.asarray(
-            [x.t_s for x, k in zip(samples, keep_samples) if k], dtype=np.float64)))
-        base = float(kept_t.min()) if kept_t.size else \
-            (min(x.t_s for x in rec_edges) if rec_edges else offset)
-        if base != offset:
-            offset = base
-            t_ns = to_bench_ns_array(t_rec, offset, drift, res)
-            ts = to_bench_ns_array([x.t_s for x in samples], offset, drift, res)
-    marks = t_ns[checked[keep & is_sync[checked]]].tolist()   # export markers kept
-    accepted = np.zeros(len(ft), dtype=bool)
-    accepted[checked[keep]] = True
+        def time_ok(x: Sample) -> bool:
+            good = math.isfinite(x.t_s) and abs(x.t_s) <= MAX_RECORDER_TIME_S
+            if not good:
+                rec.problems.append(Problem("corrupted", x.where, f"{x.kind} time {x.t_s!r} "
+                                            f"s is beyond ±{MAX_RECORDER_TIME_S:.0e} s: "
+                                            "skipped", 1))
+            return good
+        self.frame_ok = frame_ok
+        self.samples = [x for x in rec.samples if time_ok(x)]
+        self.rec_edges = [x for x in rec.edges if time_ok(x)]
 
-    # tachometer edges from the export frames
-    edges: list[list] = [[] for _ in range(n_tacho)]
-    edge_arrays = [(np.zeros(0, np.int64), np.zeros(0, np.int64)) for _ in range(n_tacho)]
-    if source == "edges":
-        sel = np.flatnonzero(is_edge & accepted)
+    def read_mapping(self) -> None:
+        """The time base, the provisional offset, the sensors, the DBC and the IMU axes."""
+        d, tb, ft = self.d, self.tb, self.ft
+        self.drift = tb["drift_ppm"]
+        self.res = tb["resolution_s"]
+        self.back_ns = int(round(tb["max_backstep_s"] * 1e9))
+        self.jump_ns = int(round(tb["max_jump_s"] * 1e9))
+        # the order check runs on a provisional time base; without offset_s the bench's
+        # t = 0 is then the earliest record the check kept
+        first = [float(ft.t_s[self.frame_ok][0])] if np.any(self.frame_ok) else []
+        first += [x.t_s for x in self.samples[:1]] + [x.t_s for x in self.rec_edges[:1]]
+        self.offset = tb["offset_s"] if "offset_s" in tb else (first[0] if first else 0.0)
+        self.sensors = {s["id"]: s for s in d["can"]["sensors"]}
+        self.source = d["tachometers"]["source"]
+        self.dbc = None
+        if self.sensors or self.source == "pulse_counts":
+            import cantools
+            self.dbc = cantools.database.load_file(str(self.m.rel(d["recording"]["dbc"])),
+                                                   strict=False)
+        self.axes = [(("xyz".index(a[1])), -1.0 if a[0] == "-" else 1.0)
+                     for a in d["imu"]["axes"]]
+        self.n_tacho = 0 if self.source == "none" else len(d["tachometers"]["wheels"])
+        self.counts = {"frames_read": len(ft), "samples_read": len(self.rec.samples),
+                       "passthrough": 0, "decoded": 0, "edges": 0}
+
+    def classify_frames(self) -> None:
+        """Bench times of the frames, and which are export markers, edge frames,
+        passthrough, pulse counters, sensors, or none of those (``rest``)."""
+        d, ft, frame_ok = self.d, self.ft, self.frame_ok
+        self.t_rec = np.where(frame_ok, ft.t_s, self.offset)
+        self.t_ns = to_bench_ns_array(self.t_rec, self.offset, self.drift, self.res)
+        std = ~ft.extended & frame_ok
+        self.is_sync = std & (ft.id == ID_EXPORT_SYNC)
+        self.is_edge = std & (ft.id == ID_EXPORT_EDGE)
+        self.is_pass = std & np.isin(ft.id, list(d["can"]["passthrough"])) & \
+            ~self.is_sync & ~self.is_edge
+        rest = ~(self.is_sync | self.is_edge | self.is_pass) & frame_ok
+        self.counters = {c["id"]: (i, c) for i, c in enumerate(d["tachometers"]["counters"])} \
+            if self.source == "pulse_counts" else {}
+        self.is_count = rest & np.isin(ft.id, list(self.counters))
+        rest &= ~self.is_count
+        self.is_sens = rest & np.isin(ft.id, list(self.sensors))
+        rest &= ~self.is_sens & ~np.isin(ft.id, list(d["can"]["ignore"]))
+        self.rest = rest
+
+    def check_order(self) -> None:
+        """Order check over the export, edge, passthrough and sensor frames, then the
+        samples (TimeOrder: re-sorted, skipped backwards, damaged times, forward jumps);
+        the recorded edges apart; then the time base's offset from the records kept."""
+        ft, tb, samples = self.ft, self.tb, self.samples
+        checked = np.flatnonzero(self.is_sync | self.is_edge | self.is_pass | self.is_sens |
+                                 self.is_count)
+        tc = self.t_ns[checked]
+        self.ordered: list[tuple[int, Problem]] = []   # (frame index, problem), frame order
+
+        def what(i: int) -> str:
+            return "edge frame" if self.is_edge[i] else f"frame 0x{int(ft.id[i]):X}"
+
+        ts = to_bench_ns_array([x.t_s for x in samples], self.offset, self.drift, self.res)
+        seq = TimeOrder(np.concatenate((tc, ts)), self.back_ns, self.jump_ns, tb["max_jump_s"],
+                        lambda j: ft.where(int(checked[j])) if j < tc.size else
+                        samples[j - tc.size].where,
+                        lambda j: what(int(checked[j])) if j < tc.size else
+                        f"{samples[j - tc.size].kind} sample")
+        keep, keep_samples = seq.keep[:tc.size], seq.keep[tc.size:]
+        self.ordered.extend((int(checked[j]), p) for j, p in seq.problems if j < tc.size)
+        self.sample_problems = [p for j, p in seq.problems if j >= tc.size]
+        et_all = np.asarray([int(x.values[2]) for x in self.rec_edges], dtype=np.int64)
+        self.eseq = TimeOrder(et_all, self.back_ns, self.jump_ns, tb["max_jump_s"],
+                              lambda j: self.rec_edges[j].where, lambda j: "tachometer edge")
+        self.rec_edges = [x for x, k in zip(self.rec_edges, self.eseq.keep) if k]
+        if "offset_s" not in tb:                  # t = 0 at the earliest record kept
+            kept_t = np.concatenate((self.t_rec[checked[keep]], np.asarray(
+                [x.t_s for x, k in zip(samples, keep_samples) if k], dtype=np.float64)))
+            base = float(kept_t.min()) if kept_t.size else \
+                (min(x.t_s for x in self.rec_edges) if self.rec_edges else self.offset)
+            if base != self.offset:
+                self.offset = base
+                self.t_ns = to_bench_ns_array(self.t_rec, self.offset, self.drift, self.res)
+                ts = to_bench_ns_array([x.t_s for x in samples], self.offset, self.drift,
+                                       self.res)
+        self.checked, self.keep, self.keep_samples, self.ts = checked, keep, keep_samples, ts
+        self.marks = self.t_ns[checked[keep & self.is_sync[checked]]].tolist()  # markers kept
+        self.accepted = np.zeros(len(ft), dtype=bool)
+        self.accepted[checked[keep]] = True
+
+    def export_edges(self, edge_rec: Recording | None) -> None:
+        """Tachometer edges from the export's edge frames (and those of ``edge_rec``)."""
+        ft, n_tacho = self.ft, self.n_tacho
+        self.edge_arrays = [(np.zeros(0, np.int64), np.zeros(0, np.int64))
+                            for _ in range(n_tacho)]
+        if self.source != "edges":
+            return
+        sel = np.flatnonzero(self.is_edge & self.accepted)
         et = np.zeros(sel.size, dtype=np.int64)
         for k in range(6):
             et |= ft.data[sel, 2 + k].astype(np.int64) << (8 * k)
         # the edge's time (payload, bench ns) and the frame's own time agree in an export
         # (docs/replay.md): one that does not is damaged, never a far edge to step to
-        off = np.abs(et - t_ns[sel]) > back_ns
+        off = np.abs(et - self.t_ns[sel]) > self.back_ns
         for i in sel[off][:MAX_PROBLEMS_SHOWN].tolist():
-            ordered.append((i, Problem("corrupted", ft.where(i), "edge frame: its edge time "
-                                       "and its frame time differ by more than "
-                                       "time_base.max_backstep_s: skipped", 1)))
+            self.ordered.append((i, Problem("corrupted", ft.where(i), "edge frame: its edge "
+                                            "time and its frame time differ by more than "
+                                            "time_base.max_backstep_s: skipped", 1)))
         if np.count_nonzero(off) > MAX_PROBLEMS_SHOWN:
             i = int(sel[off][MAX_PROBLEMS_SHOWN])
             more = int(np.count_nonzero(off)) - MAX_PROBLEMS_SHOWN
-            ordered.append((i, Problem("corrupted", ft.where(i), f"{more} more such edge "
-                                       "frames from here on: skipped", 0)))
+            self.ordered.append((i, Problem("corrupted", ft.where(i), f"{more} more such "
+                                            "edge frames from here on: skipped", 0)))
         sel, et = sel[~off], et[~off]
         tacho = ft.data[sel, 0].astype(np.int64)
         code = ft.data[sel, 1].astype(np.int64)
-        edge_arrays = [(et[tacho == i], code[tacho == i]) for i in range(n_tacho)]
-    if source == "edges" and edge_rec is not None:
-        more, more_marks = _edges_of_file(edge_rec, d["tachometers"], drift, res, back_ns,
-                                          n_tacho, rec.problems)
-        edge_arrays = [(np.concatenate((a[0], b[0])), np.concatenate((a[1], b[1])))
-                       for a, b in zip(edge_arrays, more)]
-        marks += more_marks
+        self.edge_arrays = [(et[tacho == i], code[tacho == i]) for i in range(n_tacho)]
+        if edge_rec is not None:
+            more_edges, more_marks = _edges_of_file(edge_rec, self.d["tachometers"],
+                                                    self.drift, self.res, self.back_ns,
+                                                    n_tacho, self.rec.problems)
+            self.edge_arrays = [(np.concatenate((a[0], b[0])), np.concatenate((a[1], b[1])))
+                                for a, b in zip(self.edge_arrays, more_edges)]
+            self.marks += more_marks
 
-    # IMU samples from the DBC-decoded frames and the importer's samples
-    phys_t: list[int] = []
-    phys_kind: list[str] = []
-    phys_v: list[tuple] = []
-    for i in np.flatnonzero(is_sens & accepted).tolist():
-        fid = int(ft.id[i])
-        s = sensors[fid]
-        try:
-            sig = dbc.decode_message(fid, ft[i].data, decode_choices=False)
-            vals = tuple(float(sig[name]) for name in s["signals"][:3])
-        except Exception as exc:  # cantools raises several kinds
-            ordered.append((i, Problem("corrupted", ft.where(i), f"frame 0x{fid:X} not "
-                                       f"decodable with the DBC: {exc}", 1)))
-            continue
-        phys_t.append(int(t_ns[i]))
-        phys_kind.append(s["sensor"])
-        phys_v.append(vals)
-    counts_seen: list[list] = [[] for _ in range(n_tacho)]   # (t_ns, count) per tacho
-    for i in np.flatnonzero(is_count & accepted).tolist():
-        fid = int(ft.id[i])
-        tacho, c = counters[fid]
-        try:
-            value = dbc.decode_message(fid, ft[i].data, decode_choices=False)[c["signal"]]
-            counts_seen[tacho].append((int(t_ns[i]), int(round(float(value)))))
-        except Exception as exc:  # cantools raises several kinds
-            ordered.append((i, Problem("corrupted", ft.where(i), f"frame 0x{fid:X}: pulse "
-                                       f"counter not decodable with the DBC: {exc}", 1)))
-    if source == "pulse_counts":
-        edge_arrays = []
-        for tacho, seen in enumerate(counts_seen):
-            e = pulse_count_edges(sorted(seen, key=lambda x: x[0]),
-                                  d["tachometers"]["counters"][tacho]["modulus"])
-            edge_arrays.append((np.asarray([x[0] for x in e], dtype=np.int64),
-                                np.asarray([x[1] for x in e], dtype=np.int64)))
-    ordered.sort(key=lambda x: x[0])
-    rec.problems.extend(p for _, p in ordered)
-    unknown = np.flatnonzero(rest)
-    if unknown.size:
-        ids, first, cnt = np.unique(ft.id[unknown], return_index=True, return_counts=True)
-        for fid, f0, count in zip(ids.tolist(), first.tolist(), cnt.tolist()):
-            rec.problems.append(Problem("unknown_id", ft.where(int(unknown[f0])),
-                                        f"identifier 0x{fid:X} is not in the mapping: "
-                                        f"{count} frames skipped (first here)", count))
-    speed: list = []      # (t_ns, v, accuracy, where)
-    rec.problems.extend(sample_problems)
-    for j, sm in enumerate(samples):
-        if not keep_samples[j]:
-            continue
-        tn = int(ts[j])
-        if sm.kind == "speed":
-            v = float(sm.values[0])
-            if not (math.isfinite(v) and abs(v) <= MAX_SPEED_MPS):
-                # the wheel model would make |v|·t/(quarter pulse) edges of it
-                rec.problems.append(Problem("corrupted", sm.where, f"speed sample {v!r} "
-                                            f"m/s: beyond ±{MAX_SPEED_MPS:g} m/s, skipped", 1))
+    def decode_frames(self) -> None:
+        """IMU samples from the DBC-decoded frames, edges from the pulse counters; then
+        the frames' problems in frame order and the identifiers not in the mapping."""
+        ft, rec, t_ns = self.ft, self.rec, self.t_ns
+        self.phys_t: list[int] = []
+        self.phys_kind: list[str] = []
+        self.phys_v: list[tuple] = []
+        for i in np.flatnonzero(self.is_sens & self.accepted).tolist():
+            fid = int(ft.id[i])
+            s = self.sensors[fid]
+            try:
+                sig = self.dbc.decode_message(fid, ft[i].data, decode_choices=False)
+                vals = tuple(float(sig[name]) for name in s["signals"][:3])
+            except Exception as exc:  # cantools raises several kinds
+                self.ordered.append((i, Problem("corrupted", ft.where(i), f"frame 0x{fid:X} "
+                                                f"not decodable with the DBC: {exc}", 1)))
                 continue
-            speed.append((tn, v, sm.accuracy, sm.where))
-        elif sm.kind in ("accel", "gyro"):
-            phys_t.append(tn)
-            phys_kind.append(sm.kind)
-            phys_v.append(sm.values)
-    rec.problems.extend(p for _, p in eseq.problems)
-    # the recorded edges (an event log's ODOSIL_GIT) lie on the frames' and samples'
-    # timeline: not more than max_jump_s after its end (a damaged edge time is not a
-    # cycle count)
-    spine = [int(t_ns[checked[keep]].max())] if np.any(keep) else []
-    spine += [int(ts[keep_samples].max())] if np.any(keep_samples) else []
-    if spine and rec_edges:
-        late = [x for x in rec_edges if x.values[2] > max(spine) + jump_ns]
-        if late:
-            rec.problems.append(Problem("jump", late[0].where, f"{len(late)} tachometer "
-                                        "edges more than time_base.max_jump_s after the "
-                                        "last frame or sample: skipped (first here)",
-                                        len(late)))
-            rec_edges = [x for x in rec_edges if x.values[2] <= max(spine) + jump_ns]
-    if "offset_s" in tb:            # the recording must begin near bench t = 0
-        starts = [(int(t_ns[checked[keep]].min()), ft.where(int(checked[keep][0])))
-                  if np.any(keep) else None,
-                  (int(ts[keep_samples].min()), samples[int(np.argmax(keep_samples))].where)
-                  if np.any(keep_samples) else None]
-        starts = [x for x in starts if x is not None]
-        if starts and min(starts)[0] > jump_ns:
-            t0, where0 = min(starts)
-            raise InputErrors([InputError(
-                rec.file, where0, f"a first record within time_base.max_jump_s "
-                f"({tb['max_jump_s']:g} s) of bench t = 0 (time_base.offset_s = "
-                f"{tb['offset_s']!r} in {m.file})", f"one at bench t = {t0 / 1e9:.6f} s")])
-    if source == "edges" and rec_edges:
-        extra = [[] for _ in range(n_tacho)]
-        for s in rec_edges:
-            tacho, code, et = s.values
-            if tacho < n_tacho:
-                extra[tacho].append((int(et), int(code)))
-        edge_arrays = [(np.concatenate((e[0], np.asarray([x[0] for x in x_], np.int64))),
-                        np.concatenate((e[1], np.asarray([x[1] for x in x_], np.int64))))
-                       for e, x_ in zip(edge_arrays, extra)]
-    for i, (et, code) in enumerate(edge_arrays):
-        o = np.argsort(et, kind="stable")
-        edge_arrays[i] = (et[o], code[o])
+            self.phys_t.append(int(t_ns[i]))
+            self.phys_kind.append(s["sensor"])
+            self.phys_v.append(vals)
+        counts_seen: list[list] = [[] for _ in range(self.n_tacho)]   # (t_ns, count)/tacho
+        for i in np.flatnonzero(self.is_count & self.accepted).tolist():
+            fid = int(ft.id[i])
+            tacho, c = self.counters[fid]
+            try:
+                value = self.dbc.decode_message(fid, ft[i].data,
+                                                decode_choices=False)[c["signal"]]
+                counts_seen[tacho].append((int(t_ns[i]), int(round(float(value)))))
+            except Exception as exc:  # cantools raises several kinds
+                self.ordered.append((i, Problem("corrupted", ft.where(i), f"frame 0x{fid:X}: "
+                                                "pulse counter not decodable with the DBC: "
+                                                f"{exc}", 1)))
+        if self.source == "pulse_counts":
+            self.edge_arrays = []
+            for tacho, seen in enumerate(counts_seen):
+                e = pulse_count_edges(sorted(seen, key=lambda x: x[0]),
+                                      self.d["tachometers"]["counters"][tacho]["modulus"])
+                self.edge_arrays.append((np.asarray([x[0] for x in e], dtype=np.int64),
+                                         np.asarray([x[1] for x in e], dtype=np.int64)))
+        self.ordered.sort(key=lambda x: x[0])
+        rec.problems.extend(p for _, p in self.ordered)
+        unknown = np.flatnonzero(self.rest)
+        if unknown.size:
+            ids, first, cnt = np.unique(ft.id[unknown], return_index=True, return_counts=True)
+            for fid, f0, count in zip(ids.tolist(), first.tolist(), cnt.tolist()):
+                rec.problems.append(Problem("unknown_id", ft.where(int(unknown[f0])),
+                                            f"identifier 0x{fid:X} is not in the mapping: "
+                                            f"{count} frames skipped (first here)", count))
 
-    # physical samples in time order, encoded as the bench's IMU frames
-    pt = np.asarray(phys_t, dtype=np.int64)
-    order = np.argsort(pt, kind="stable")
-    pk = np.asarray(phys_kind, dtype=object)[order] if pt.size else np.zeros(0, object)
-    pv = np.asarray(phys_v, dtype=np.float64).reshape(-1, 3)[order]
-    pt = pt[order]
-    sensor_v = np.zeros_like(pv)
-    scale = np.where(pk == "accel", imu["accel_scale"], imu["gyro_scale"]).astype(np.float64)
-    for out_axis, (i, sign) in enumerate(axes):
-        sensor_v[:, out_axis] = sign * pv[:, i] * scale
-    dec_id = np.where(pk == "accel", ID_IMU_ACCEL, ID_IMU_GYRO).astype(np.int64)
-    dec_data = np.zeros((pt.size, 8), dtype=np.uint8)
-    for fid, lsb in ((ID_IMU_ACCEL, ACCEL_LSB_MPS2), (ID_IMU_GYRO, GYRO_LSB_RPS)):
-        sel = dec_id == fid
-        dec_data[sel] = imu_frames(fid, sensor_v[sel], lsb)
-    counts["decoded"] = int(pt.size)
+    def take_samples(self) -> None:
+        """The importer's samples kept by the order check: speeds, and IMU samples."""
+        rec = self.rec
+        self.speed: list = []      # (t_ns, v, accuracy, where)
+        rec.problems.extend(self.sample_problems)
+        for j, sm in enumerate(self.samples):
+            if not self.keep_samples[j]:
+                continue
+            tn = int(self.ts[j])
+            if sm.kind == "speed":
+                v = float(sm.values[0])
+                if not (math.isfinite(v) and abs(v) <= MAX_SPEED_MPS):
+                    # the wheel model would make |v|·t/(quarter pulse) edges of it
+                    rec.problems.append(Problem("corrupted", sm.where, f"speed sample {v!r} "
+                                                f"m/s: beyond ±{MAX_SPEED_MPS:g} m/s, "
+                                                "skipped", 1))
+                    continue
+                self.speed.append((tn, v, sm.accuracy, sm.where))
+            elif sm.kind in ("accel", "gyro"):
+                self.phys_t.append(tn)
+                self.phys_kind.append(sm.kind)
+                self.phys_v.append(sm.values)
 
-    ps = np.flatnonzero(is_pass & accepted)
-    f_t = np.concatenate((t_ns[ps], pt))
-    f_id = np.concatenate((ft.id[ps], dec_id))
-    f_dlc = np.concatenate((ft.dlc[ps], np.full(pt.size, 8, dtype=np.int64)))
-    f_data = np.concatenate((ft.data[ps], dec_data))
-    # Stable sort: frames recorded in order keep it; re-sorted ones were reported above.
-    if f_t.size > 1 and np.any(f_t[1:] < f_t[:-1]):
-        o = np.argsort(f_t, kind="stable")
-        f_t, f_id, f_dlc, f_data = f_t[o], f_id[o], f_dlc[o], f_data[o]
-    frames = BenchFrames(f_t, f_id, np.zeros(f_t.size, dtype=bool), f_dlc, f_data)
-    counts["passthrough"] = int(ps.size)
-    speed.sort(key=lambda x: x[0])
+    def recorded_edges(self) -> None:
+        """The recorded edges (an event log's ODOSIL_GIT) lie on the frames' and samples'
+        timeline: not more than max_jump_s after its end (a damaged edge time is not a
+        cycle count); with time_base.offset_s the recording must begin near bench t = 0.
+        The edges kept join the export's, each tachometer's sorted by time."""
+        rec, tb, keep, keep_samples = self.rec, self.tb, self.keep, self.keep_samples
+        t_ns, ts, checked, jump_ns = self.t_ns, self.ts, self.checked, self.jump_ns
+        rec.problems.extend(p for _, p in self.eseq.problems)
+        spine = [int(t_ns[checked[keep]].max())] if np.any(keep) else []
+        spine += [int(ts[keep_samples].max())] if np.any(keep_samples) else []
+        if spine and self.rec_edges:
+            late = [x for x in self.rec_edges if x.values[2] > max(spine) + jump_ns]
+            if late:
+                rec.problems.append(Problem("jump", late[0].where, f"{len(late)} tachometer "
+                                            "edges more than time_base.max_jump_s after the "
+                                            "last frame or sample: skipped (first here)",
+                                            len(late)))
+                self.rec_edges = [x for x in self.rec_edges
+                                  if x.values[2] <= max(spine) + jump_ns]
+        if "offset_s" in tb:            # the recording must begin near bench t = 0
+            starts = [(int(t_ns[checked[keep]].min()), self.ft.where(int(checked[keep][0])))
+                      if np.any(keep) else None,
+                      (int(ts[keep_samples].min()),
+                       self.samples[int(np.argmax(keep_samples))].where)
+                      if np.any(keep_samples) else None]
+            starts = [x for x in starts if x is not None]
+            if starts and min(starts)[0] > jump_ns:
+                t0, where0 = min(starts)
+                raise InputErrors([InputError(
+                    rec.file, where0, f"a first record within time_base.max_jump_s "
+                    f"({tb['max_jump_s']:g} s) of bench t = 0 (time_base.offset_s = "
+                    f"{tb['offset_s']!r} in {self.m.file})",
+                    f"one at bench t = {t0 / 1e9:.6f} s")])
+        if self.source == "edges" and self.rec_edges:
+            extra = [[] for _ in range(self.n_tacho)]
+            for s in self.rec_edges:
+                tacho, code, et = s.values
+                if tacho < self.n_tacho:
+                    extra[tacho].append((int(et), int(code)))
+            self.edge_arrays = [
+                (np.concatenate((e[0], np.asarray([x[0] for x in x_], np.int64))),
+                 np.concatenate((e[1], np.asarray([x[1] for x in x_], np.int64))))
+                for e, x_ in zip(self.edge_arrays, extra)]
+        for i, (et, code) in enumerate(self.edge_arrays):
+            o = np.argsort(et, kind="stable")
+            self.edge_arrays[i] = (et[o], code[o])
 
-    t_end = max(([int(f_t[-1])] if f_t.size else []) +
-                [int(e[0][-1]) for e in edge_arrays if e[0].size] +
-                [s[0] for s in speed[-1:]] + marks + [0])
-    ticks = max(1, -(-t_end // cycle))
-    gaps = _find_gaps(frames, speed, tb["max_gap_s"], ticks * cycle)
-    for g in gaps:
-        rec.problems.append(Problem("gap", g["where"], f"{g['sensor']} silent from "
-                                    f"{g['from_s']:.6f} s to {g['to_s']:.6f} s (bench time)"))
+    def bench_frames(self) -> BenchFrames:
+        """The physical samples in time order encoded as the bench's IMU frames, merged
+        with the passthrough frames; the speed samples sorted by time."""
+        ft, imu = self.ft, self.d["imu"]
+        pt = np.asarray(self.phys_t, dtype=np.int64)
+        order = np.argsort(pt, kind="stable")
+        pk = np.asarray(self.phys_kind, dtype=object)[order] if pt.size else np.zeros(0, object)
+        pv = np.asarray(self.phys_v, dtype=np.float64).reshape(-1, 3)[order]
+        pt = pt[order]
+        sensor_v = np.zeros_like(pv)
+        scale = np.where(pk == "accel", imu["accel_scale"], imu["gyro_scale"]
+                         ).astype(np.float64)
+        for out_axis, (i, sign) in enumerate(self.axes):
+            sensor_v[:, out_axis] = sign * pv[:, i] * scale
+        dec_id = np.where(pk == "accel", ID_IMU_ACCEL, ID_IMU_GYRO).astype(np.int64)
+        dec_data = np.zeros((pt.size, 8), dtype=np.uint8)
+        for fid, lsb in ((ID_IMU_ACCEL, ACCEL_LSB_MPS2), (ID_IMU_GYRO, GYRO_LSB_RPS)):
+            sel = dec_id == fid
+            dec_data[sel] = imu_frames(fid, sensor_v[sel], lsb)
+        self.counts["decoded"] = int(pt.size)
 
-    if source == "reference_speed":
-        if not speed:
-            nothing_usable(rec, f" with speed samples ({m.file}: tachometers.source is "
-                           "reference_speed)")
-        edges = [wheel_edges(speed, w["wheel_diameter_m"], w["pulses_per_rev"],
-                             d["tachometers"]["direction"],
-                             d["tachometers"]["zero_below_accuracy"], ticks * cycle)
-                 for w in d["tachometers"]["wheels"]]
-    else:
-        edges = [list(zip(et.tolist(), code.tolist())) for et, code in edge_arrays]
-    counts["edges"] = sum(len(e) for e in edges)
+        ps = np.flatnonzero(self.is_pass & self.accepted)
+        f_t = np.concatenate((self.t_ns[ps], pt))
+        f_id = np.concatenate((ft.id[ps], dec_id))
+        f_dlc = np.concatenate((ft.dlc[ps], np.full(pt.size, 8, dtype=np.int64)))
+        f_data = np.concatenate((ft.data[ps], dec_data))
+        # Stable sort: frames recorded in order keep it; re-sorted ones were reported above.
+        if f_t.size > 1 and np.any(f_t[1:] < f_t[:-1]):
+            o = np.argsort(f_t, kind="stable")
+            f_t, f_id, f_dlc, f_data = f_t[o], f_id[o], f_dlc[o], f_data[o]
+        self.counts["passthrough"] = int(ps.size)
+        self.speed.sort(key=lambda x: x[0])
+        return BenchFrames(f_t, f_id, np.zeros(f_t.size, dtype=bool), f_dlc, f_data)
 
-    reference = None
-    src = d["reference"]["source"]
-    tick_t = np.arange(1, ticks + 1, dtype=np.int64) * cycle
-    if src == "recording":
-        if not speed:
-            nothing_usable(rec, f" with speed samples ({m.file}: reference.source is "
-                           "recording)")
-        reference = _reference_from_speed(speed, d["tachometers"]["direction"], tick_t)
-    elif src == "file" or reference_csv is not None:
-        reference = read_reference_csv(reference_csv or m.rel(d["reference"]["file"]), tick_t)
-    summary = {"offset_s": offset, "drift_ppm": drift, "cycles": ticks, **counts,
-               "frames_to_firmware": len(frames), "speed_samples": len(speed)}
-    return Built(frames, edges, ticks, reference, gaps, summary)
+    def ticks_and_gaps(self, frames: BenchFrames) -> tuple[int, list[dict]]:
+        """The firmware cycles the replay runs (to its last record) and the sensors'
+        silent gaps, reported."""
+        f_t = frames.t_ns
+        t_end = max(([int(f_t[-1])] if f_t.size else []) +
+                    [int(e[0][-1]) for e in self.edge_arrays if e[0].size] +
+                    [s[0] for s in self.speed[-1:]] + self.marks + [0])
+        ticks = max(1, -(-t_end // self.cycle))
+        gaps = _find_gaps(frames, self.speed, self.tb["max_gap_s"], ticks * self.cycle)
+        for g in gaps:
+            self.rec.problems.append(Problem("gap", g["where"], f"{g['sensor']} silent from "
+                                             f"{g['from_s']:.6f} s to {g['to_s']:.6f} s "
+                                             "(bench time)"))
+        return ticks, gaps
+
+    def tachometer_edges(self, ticks: int) -> list[list]:
+        """Each tachometer's (t_ns, code) edges: from the reference speed's wheel model,
+        or the edges gathered above."""
+        tachos = self.d["tachometers"]
+        if self.source == "reference_speed":
+            if not self.speed:
+                nothing_usable(self.rec, f" with speed samples ({self.m.file}: "
+                               "tachometers.source is reference_speed)")
+            edges = [wheel_edges(self.speed, w["wheel_diameter_m"], w["pulses_per_rev"],
+                                 tachos["direction"], tachos["zero_below_accuracy"],
+                                 ticks * self.cycle)
+                     for w in tachos["wheels"]]
+        else:
+            edges = [list(zip(et.tolist(), code.tolist())) for et, code in self.edge_arrays]
+        self.counts["edges"] = sum(len(e) for e in edges)
+        return edges
+
+    def reference(self, ticks: int, reference_csv: Path | None) -> dict | None:
+        """The reference speed at each cycle: the recording's, a file's, or none."""
+        src = self.d["reference"]["source"]
+        tick_t = np.arange(1, ticks + 1, dtype=np.int64) * self.cycle
+        if src == "recording":
+            if not self.speed:
+                nothing_usable(self.rec, f" with speed samples ({self.m.file}: "
+                               "reference.source is recording)")
+            return _reference_from_speed(self.speed, self.d["tachometers"]["direction"],
+                                         tick_t)
+        if src == "file" or reference_csv is not None:
+            return read_reference_csv(reference_csv or self.m.rel(self.d["reference"]["file"]),
+                                      tick_t)
+        return None
 
 
 def _edges_of_file(er: Recording, tachos: dict, drift: float, res: float, back_ns: int,

@@ -197,7 +197,18 @@ def pattern_samples_mm(ch: dict, here: Path) -> list[float] | None:
 def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
     """Checks of the 3D keys beyond their types (key paths as in the scenario)."""
     track = d["track"]
-    length = track["length_m"]
+    _check_vehicle_model(v, d, vehicle)
+    _check_horizontal(v, track, vehicle)
+    _check_vertical(v, track)
+    irr = track.get("irregularities") or {}
+    for c in CHANNELS:
+        if irr.get(c):
+            _check_irregularity(v, c, irr[c], here)
+
+
+def _check_vehicle_model(v: Validator, d: dict, vehicle: dict) -> None:
+    """full3d: the vehicle file has what the 3D model needs; longitudinal: no irregularities."""
+    track = d["track"]
     model = d["vehicle"].get("model", "longitudinal")
     if model == "full3d":
         for key in ("carbody_mass_kg", "bogie_wheelbase_m", "bogie_distance_m", "full3d"):
@@ -220,6 +231,10 @@ def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
         v.problem("track.irregularities", "vehicle.model: full3d (the longitudinal model has "
                   "no lateral or vertical dynamics)", "vehicle.model: longitudinal")
 
+
+def _check_horizontal(v: Validator, track: dict, vehicle: dict) -> None:
+    """The horizontal alignment: radii, curve directions, cant, its length."""
+    length = track["length_m"]
     r_min = vehicle.get("min_curve_radius_m", DEFAULT_MIN_CURVE_RADIUS_M)
     hz = track.get("horizontal")
     if hz:
@@ -251,6 +266,10 @@ def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
             v.problem("track.horizontal", f"elements covering track.length_m = {length:g} m",
                       f"{total:g} m in all")
 
+
+def _check_vertical(v: Validator, track: dict) -> None:
+    """The vertical profile: stations, vertical radii, no overlapping curves."""
+    length = track["length_m"]
     vt = track.get("vertical")
     if vt:
         if track["gradient"] != [{"from_m": 0.0, "permille": 0.0}]:
@@ -280,55 +299,53 @@ def check(v: Validator, d: dict, vehicle: dict, here: Path) -> None:
                           "neighbours and lies on the track", describe(rv))
             prev_end = b["station_m"] + t / 2
 
-    irr = track.get("irregularities") or {}
-    for c in CHANNELS:
-        ch = irr.get(c)
-        if not ch:
-            continue
-        p = fpath("track.irregularities", c)
-        kind = ch["kind"]
-        allowed = {"none": {"kind"},
-                   "pattern": {"kind", "file", "samples_mm", "spacing_m", "start_m"},
-                   "psd": {"kind", "level", "A_m_rad", "lambda_min_m", "lambda_max_m",
-                           "n_components", "seed"}}[kind]
-        defaults = {"start_m", "lambda_min_m", "lambda_max_m", "n_components"}
-        for key in ch:
-            if key not in allowed and key not in defaults:
-                v.problem(fpath(p, key), f"no {key} with kind {kind}", describe(ch[key]))
-        if kind == "pattern":
-            if ("file" in ch) == ("samples_mm" in ch):
-                v.problem(p, "exactly one of file, samples_mm", "both" if "file" in ch else "neither")
-                continue
-            if "spacing_m" not in ch:
-                v.problem(fpath(p, "spacing_m"), "a number > 0 (required with a pattern)",
-                          "nothing (required key)")
-            samples = ch.get("samples_mm")
-            if "file" in ch:
-                fp = here / ch["file"]
-                if not fp.is_file():
-                    v.problem(fpath(p, "file"), "an existing pattern file (relative to the "
-                              "scenario)", f"{ch['file']!r} (no file {fp})")
-                    continue
-                samples = _read_pattern_file(v, fp, fpath(p, "file"))
-                if samples is None:
-                    continue
-                if len(samples) < 2:
-                    v.problem(fpath(p, "file"), "at least 2 samples", f"{len(samples)} in {fp}")
-            for j, x in enumerate(samples or []):
-                if abs(x) > MAX_PATTERN_ABS_MM:
-                    where = fpath(p, "file") if "file" in ch else fpath(fpath(p, "samples_mm"), j)
-                    v.problem(where, f"samples within +-{MAX_PATTERN_ABS_MM:g} mm",
-                              f"{x:g} mm (sample {j})")
-                    break
-        elif kind == "psd":
-            if ("level" in ch) == ("A_m_rad" in ch):
-                v.problem(p, "exactly one of level, A_m_rad", "both" if "level" in ch else "neither")
-            elif "level" in ch and c in ("gauge", "cant"):
-                v.problem(fpath(p, "level"), f"A_m_rad for the {c} channel (B176 levels are "
-                          "given for alignment and vertical)", describe(ch["level"]))
-            if not ch["lambda_min_m"] < ch["lambda_max_m"]:
-                v.problem(fpath(p, "lambda_min_m"), f"a wavelength < lambda_max_m = "
-                          f"{ch['lambda_max_m']:g}", describe(ch["lambda_min_m"]))
+
+def _check_irregularity(v: Validator, c: str, ch: dict, here: Path) -> None:
+    """One irregularity channel: its keys for its kind, a pattern's samples, a PSD's level."""
+    p = fpath("track.irregularities", c)
+    kind = ch["kind"]
+    allowed = {"none": {"kind"},
+               "pattern": {"kind", "file", "samples_mm", "spacing_m", "start_m"},
+               "psd": {"kind", "level", "A_m_rad", "lambda_min_m", "lambda_max_m",
+                       "n_components", "seed"}}[kind]
+    defaults = {"start_m", "lambda_min_m", "lambda_max_m", "n_components"}
+    for key in ch:
+        if key not in allowed and key not in defaults:
+            v.problem(fpath(p, key), f"no {key} with kind {kind}", describe(ch[key]))
+    if kind == "pattern":
+        if ("file" in ch) == ("samples_mm" in ch):
+            v.problem(p, "exactly one of file, samples_mm", "both" if "file" in ch else "neither")
+            return
+        if "spacing_m" not in ch:
+            v.problem(fpath(p, "spacing_m"), "a number > 0 (required with a pattern)",
+                      "nothing (required key)")
+        samples = ch.get("samples_mm")
+        if "file" in ch:
+            fp = here / ch["file"]
+            if not fp.is_file():
+                v.problem(fpath(p, "file"), "an existing pattern file (relative to the "
+                          "scenario)", f"{ch['file']!r} (no file {fp})")
+                return
+            samples = _read_pattern_file(v, fp, fpath(p, "file"))
+            if samples is None:
+                return
+            if len(samples) < 2:
+                v.problem(fpath(p, "file"), "at least 2 samples", f"{len(samples)} in {fp}")
+        for j, x in enumerate(samples or []):
+            if abs(x) > MAX_PATTERN_ABS_MM:
+                where = fpath(p, "file") if "file" in ch else fpath(fpath(p, "samples_mm"), j)
+                v.problem(where, f"samples within +-{MAX_PATTERN_ABS_MM:g} mm",
+                          f"{x:g} mm (sample {j})")
+                break
+    elif kind == "psd":
+        if ("level" in ch) == ("A_m_rad" in ch):
+            v.problem(p, "exactly one of level, A_m_rad", "both" if "level" in ch else "neither")
+        elif "level" in ch and c in ("gauge", "cant"):
+            v.problem(fpath(p, "level"), f"A_m_rad for the {c} channel (B176 levels are "
+                      "given for alignment and vertical)", describe(ch["level"]))
+        if not ch["lambda_min_m"] < ch["lambda_max_m"]:
+            v.problem(fpath(p, "lambda_min_m"), f"a wavelength < lambda_max_m = "
+                      f"{ch['lambda_max_m']:g}", describe(ch["lambda_min_m"]))
 
 
 # ---- plant input ----------------------------------------------------------------------
