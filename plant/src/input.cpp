@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input_limits.hpp"
 #include "input_reader.hpp"
 
 namespace odosil::plant {
@@ -206,7 +207,7 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
   in.scenario = r.string(doc, "", "scenario");
   in.seed = r.integer(doc, "", "seed", std::numeric_limits<std::int64_t>::min(),
                       std::numeric_limits<std::int64_t>::max());
-  in.cycle_s = r.number(doc, "", "cycle_s", 1e-6, 1.0);
+  in.cycle_s = r.number(doc, "", "cycle_s", input_detail::kCycleMinS, input_detail::kCycleMaxS);
   in.max_duration_s = r.number(doc, "", "max_duration_s", 0.0, 1e7, true);
   input_detail::read_vehicle(r, doc, in);
   input_detail::read_train(r, doc, in);

@@ -1,4 +1,5 @@
 // Plant input: the driver (driver.*): initial speed and position, the phases.
+#include "input_limits.hpp"
 #include "input_reader.hpp"
 
 #include <string>
@@ -47,7 +48,7 @@ Phase read_phase(const Reader& r, const json& j, const std::string& p) {
     r.fail(up, "an object with exactly one of speed_mps, distance_m, time_s, duration_s, standstill", &u);
   if (u.contains("speed_mps")) {
     ph.until = UntilKind::kSpeed;
-    ph.until_value = r.number(u, up, "speed_mps", -150.0, 150.0);
+    ph.until_value = r.number(u, up, "speed_mps", -kSpeedMaxMps, kSpeedMaxMps);
   } else if (u.contains("distance_m")) {
     ph.until = UntilKind::kDistance;
     ph.until_value = r.number(u, up, "distance_m", -1e7, 1e7);
@@ -71,7 +72,7 @@ Phase read_phase(const Reader& r, const json& j, const std::string& p) {
 
 void read_driver(const Reader& r, const json& doc, PlantInput& in) {
   const json& d = r.sub(doc, "", "driver", {"initial_speed_mps", "initial_position_m", "phases"});
-  in.driver.initial_speed_mps = r.number(d, "driver", "initial_speed_mps", -150.0, 150.0);
+  in.driver.initial_speed_mps = r.number(d, "driver", "initial_speed_mps", -kSpeedMaxMps, kSpeedMaxMps);
   if (d.contains("initial_position_m"))  // optional: a track position on the track
     in.driver.initial_position_m = r.number(d, "driver", "initial_position_m", 0.0, in.track.length_m);
   const json& ph = r.array(d, "driver", "phases", 1, 10000);

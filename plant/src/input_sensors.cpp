@@ -1,5 +1,6 @@
 // Plant input: the sensors (sensors.*): tachometers, IMU, CAN bus and its faults, radar, BTM,
 // GNSS, sensor faults.
+#include "input_limits.hpp"
 #include "input_reader.hpp"
 
 #include <string>
@@ -197,7 +198,7 @@ void read_tachometers(const Reader& r, const json& s, PlantInput& in) {
     TachometerParams tp;
     tp.wheelset = static_cast<int>(
         r.integer(ta[i], p, "wheelset", 0, static_cast<std::int64_t>(in.vehicle.wheelsets.size()) - 1));
-    tp.pulses_per_rev = static_cast<int>(r.integer(ta[i], p, "pulses_per_rev", 1, 100000));
+    tp.pulses_per_rev = static_cast<int>(r.integer(ta[i], p, "pulses_per_rev", kPulsesPerRevMin, kPulsesPerRevMax));
     if (ta[i].contains("tooth_error_sigma_rad"))
       tp.tooth_error_sigma_rad = r.number(ta[i], p, "tooth_error_sigma_rad", 0.0, 0.1);
     if (ta[i].contains("tooth_error_max_rad"))

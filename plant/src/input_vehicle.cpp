@@ -1,4 +1,5 @@
 // Plant input: the vehicle (vehicle.*, with vehicle.full3d) and the trailing train (train.*).
+#include "input_limits.hpp"
 #include "input_reader.hpp"
 
 namespace odosil::plant::input_detail {
@@ -74,7 +75,7 @@ void read_wheelsets(const Reader& r, const json& v, PlantInput& in) {
     std::string p = "vehicle.wheelsets[" + std::to_string(i) + "]";
     r.object(ws[i], p, {"wheel_diameter_m", "inertia_kgm2", "powered", "braked"});
     WheelsetParams w;
-    w.wheel_diameter_m = r.number(ws[i], p, "wheel_diameter_m", 0.1, 3.0);
+    w.wheel_diameter_m = r.number(ws[i], p, "wheel_diameter_m", kWheelDiameterMinM, kWheelDiameterMaxM);
     w.inertia_kgm2 = r.number(ws[i], p, "inertia_kgm2", 0.0, kInf, true);
     w.powered = r.boolean(ws[i], p, "powered");
     w.braked = r.boolean(ws[i], p, "braked");

@@ -237,7 +237,8 @@ def test_edge_frame_whose_edge_time_disagrees_with_its_frame_time_is_corrupted(t
     lines.insert(21, "(1.100000) can0 7E0#0002" + (1 << 47).to_bytes(6, "little").hex() + "\n")
     text = "".join(lines)
     rec, b = _build(tmp_path, text,
-                    "tachometers: {source: edges, wheels: [{}]}\ntime_base: {offset_s: 1.0}\n")
+                    "tachometers: {source: edges, wheels: [{}, {}]}\n"
+                    "time_base: {offset_s: 1.0}\n")
     [p] = [p for p in rec.problems if p.kind == "corrupted"]
     assert p.where == "line 22" and "edge time" in p.detail
     assert b.ticks == 30 and b.summary["edges"] == 0
@@ -432,7 +433,7 @@ def _stream_with_edges(tmp_path: Path) -> Path:
                      + t_ns.to_bytes(6, "little").hex() + "\n")
     log = tmp_path / "src.log"
     log.write_text("".join(lines))
-    m = load_mapping(_mapping(tmp_path, "tachometers: {source: edges, wheels: [{}]}\n"
+    m = load_mapping(_mapping(tmp_path, "tachometers: {source: edges, wheels: [{}, {}]}\n"
                                         "time_base: {offset_s: 1.0}\n"))
     out = tmp_path / "stream.lcmlog"
     b = build(read_can_log(log, "log"), m)

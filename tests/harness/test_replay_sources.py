@@ -41,6 +41,8 @@ COUNTER_DBC = """VERSION ""
 BU_: REC
 BO_ 768 WHEEL_PULSES: 8 REC
  SG_ Pulses1 : 0|16@1+ (1,0) [0|65535] "" REC
+BO_ 769 WHEEL_PULSES_2: 8 REC
+ SG_ Pulses2 : 0|16@1+ (1,0) [0|65535] "" REC
 """
 
 
@@ -54,7 +56,8 @@ def _counter_mapping(tmp_path: Path):
     (tmp_path / "rec.dbc").write_text(COUNTER_DBC)
     return _mapping(tmp_path, "recording: {dbc: rec.dbc}\ncan: {passthrough: []}\n"
                     "tachometers: {source: pulse_counts, wheels: [{wheel_diameter_m: 0.92, "
-                    "pulses_per_rev: 200}], counters: [{id: 0x300, signal: Pulses1}]}\n")
+                    "pulses_per_rev: 200}, {}], counters: [{id: 0x300, signal: Pulses1}, "
+                    "{id: 0x301, signal: Pulses2}]}\n")
 
 
 def test_pulse_counter_gives_four_quadrature_edges_per_pulse_across_the_wrap(tmp_path):
@@ -69,7 +72,8 @@ def test_pulse_counter_gives_four_quadrature_edges_per_pulse_across_the_wrap(tmp
     rec = read_can_log(f, "log")
     b = build(rec, _counter_mapping(tmp_path))
     assert [p for p in rec.problems if p.kind != "gap"] == []
-    [edges] = b.edges
+    edges, second = b.edges        # the second counter is not in the recording
+    assert second == []
     pulses = int(rate * 1.0)                         # counted over the 1 s
     assert len(edges) == 4 * pulses
     assert [c for _, c in edges[:8]] == [2, 3, 0, 1, 2, 3, 0, 1]   # A↑ B↑ A↓ B↓

@@ -58,6 +58,9 @@ class Field:
     max_items: int | None = None   # None: MAX_LIST_ITEMS
     unique: bool = False
     partial: bool = False   # a map of overrides: no key required, no defaults
+    # a number bounded by a shared range (odosil.limits): whose range it is, named with the
+    # range when a value is outside it
+    range_of: str = ""
 
     @property
     def required(self) -> bool:
@@ -94,6 +97,11 @@ class Validator:
             return None
         if isinstance(v, float) and not math.isfinite(v):
             self.problem(path, "a finite number", describe(v))
+            return None
+        if f.range_of and f.minimum is not None and f.maximum is not None and \
+                not f.minimum <= v <= f.maximum:
+            self.problem(path, f"{'an integer' if integer else 'a number'} in "
+                         f"[{_num(f.minimum)}, {_num(f.maximum)}] ({f.range_of})", describe(v))
             return None
         if f.minimum is not None:
             bad = v <= f.minimum if f.exclusive_minimum else v < f.minimum
@@ -134,7 +142,7 @@ class Validator:
             return None if any(x is None for x in items) else items
         elif k == "number_or_list":
             num = Field("float", "", minimum=f.minimum, exclusive_minimum=f.exclusive_minimum,
-                        maximum=f.maximum)
+                        maximum=f.maximum, range_of=f.range_of)
             if isinstance(v, list):
                 if not v:
                     self.problem(path, "a number or a non-empty list of numbers", "an empty list")

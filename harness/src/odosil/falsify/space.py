@@ -29,9 +29,11 @@ from typing import Any
 import yaml
 
 from odosil.errors import InputError, InputErrors, describe
+from odosil.limits import (CYCLE_MS, PULSES_PER_REV, WHEEL_DIAMETER_M,
+    WHEEL_DIAMETER_TOLERANCE)
 from odosil.scenario import can_faults, sensor_faults
-from odosil.scenario.model import (ADHESION_MODELS, SCENARIO, load_scenario, preset_names,
-    read_yaml)
+from odosil.scenario.model import (ADHESION_MODELS, MAX_SPEED_KMH, SCENARIO, load_scenario,
+    preset_names, read_yaml)
 from odosil.schema import ABSENT, Field, Validator
 
 __all__ = ["GRAMMAR_MODES", "OBJECTIVES", "TACHO_PAIRS", "TIMER_STARTS", "WRAP",
@@ -119,7 +121,8 @@ SPACE = Field("map", "a scenario space", fields={
                                             minimum=0),
     }),
     "driver": Field("map", "the driver profile: phases drawn from a grammar", {}, fields={
-        "initial_speed_kmh": _range("speed at the start", [0.0, 350.0], minimum=0),
+        "initial_speed_kmh": _range("speed at the start", [0.0, 350.0], minimum=0,
+                                     maximum=MAX_SPEED_KMH),
         "phases": _irange("number of phases", [1, 5], minimum=1, maximum=50),
         "modes": Field("list", "phase modes drawn: " + ", ".join(f"`{m}`" for m in GRAMMAR_MODES)
                        + " (`reversal`: to standstill, then the direction handle flipped)",
@@ -167,10 +170,11 @@ SPACE = Field("map", "a scenario space", fields={
         "accuracy_m": _range("stated location accuracy", [0.0, 7.5], minimum=0, maximum=7.5),
     }),
     "wheels": Field("map", "wheel diameters", {}, fields={
-        "configured_diameter_m": _range("firmware.wheel_diameter_m", [0.85, 0.92],
-                                        minimum=0.3, maximum=1.5),
-        "tolerance": _range("firmware.wheel_diameter_tolerance", [0.0, 0.2], minimum=0,
-                            maximum=0.2),
+        "configured_diameter_m": _range("firmware.wheel_diameter_m (the true diameters, "
+                                        "within the tolerance of it, keep to the same range)",
+                                        [0.85, 0.92], **WHEEL_DIAMETER_M.bounds()),
+        "tolerance": _range("firmware.wheel_diameter_tolerance", [0.0, 0.2],
+                            **WHEEL_DIAMETER_TOLERANCE.bounds()),
         "edge_share": _share("chance that a true diameter sits exactly on an edge of the "
                              "tolerance (else anywhere inside)", 0.2),
     }),
@@ -179,7 +183,8 @@ SPACE = Field("map", "a scenario space", fields={
                        ["0-3", "0-1", "1-2", "2-3"], item=Field("str", "a pair",
                                                                   choices=TACHO_PAIRS),
                        min_items=1, unique=True),
-        "pulses_per_rev": _irange("pulses per revolution", [60, 400], minimum=1, maximum=1024),
+        "pulses_per_rev": _irange("pulses per revolution", [60, 400],
+                                  **PULSES_PER_REV.bounds()),
         "tooth_error_sigma_rad": _range("tooth-spacing error", [0.0, 0.005], minimum=0,
                                         maximum=0.1),
     }),
@@ -217,8 +222,8 @@ SPACE = Field("map", "a scenario space", fields={
     }),
     "firmware": Field("map", "the firmware's configuration", {}, fields={
         "cycle_ms": Field("list", "firmware cycles drawn [ms] (whole microseconds)",
-                          [5.0, 10.0, 20.0], item=Field("float", "a cycle", minimum=1,
-                                                        maximum=100), min_items=1),
+                          [5.0, 10.0, 20.0], item=Field("float", "a cycle",
+                                                        **CYCLE_MS.bounds()), min_items=1),
         "timer_start": Field("list", "HAL timer start values drawn: `zero`, `any` (0 .. "
                              "2^32-1), `near_wrap` (wraps during the run)",
                              list(TIMER_STARTS), item=Field("str", "a kind",
@@ -305,6 +310,7 @@ def load_space(path: str | Path) -> Space:
             v.problem(f"faults.kinds[{i}]", "SENSOR:KIND with a kind of that sensor (e.g. "
                       "tacho0:missing_pulses, imu:outage, radar:bias_step, btm:missed_balise)",
                       describe(kind))
+    _check_true_diameters(v, data["wheels"])
     for i, c in enumerate(data["firmware"]["cycle_ms"]):
         if abs(c * 1000 - round(c * 1000)) > 1e-9:
             v.problem(f"firmware.cycle_ms[{i}]", "a whole number of microseconds", describe(c))
@@ -328,6 +334,20 @@ def load_space(path: str | Path) -> Space:
     if v.problems:
         raise InputErrors(v.problems)
     return Space(path, data)
+
+
+def _check_true_diameters(v: Validator, wheels: dict) -> None:
+    """The true diameters a point draws (the configured one, times 1 +- the tolerance) stay
+    in the wheel diameter range too: the plant and the scenario refuse others."""
+    cfg, tol = wheels["configured_diameter_m"], wheels["tolerance"]
+    if len(cfg) != 2 or len(tol) != 2:
+        return   # reported above
+    lo, hi = cfg[0] * (1.0 - tol[1]), cfg[1] * (1.0 + tol[1])
+    if lo < WHEEL_DIAMETER_M.lo or hi > WHEEL_DIAMETER_M.hi:
+        v.problem("wheels.configured_diameter_m", "configured diameters whose true diameters "
+                  f"(within wheels.tolerance up to {tol[1]:g}) stay in the wheel diameter "
+                  f"range {WHEEL_DIAMETER_M.text()}",
+                  f"[{cfg[0]:g}, {cfg[1]:g}]: true diameters {lo:g} to {hi:g} m")
 
 
 # ---- a point ------------------------------------------------------------------------

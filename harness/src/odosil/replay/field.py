@@ -51,6 +51,8 @@ import numpy as np
 from odosil import __version__, lcmtypes, paths, scoring
 from odosil.errors import (EXIT_BAD_INPUT, EXIT_FAILED, EXIT_PASSED, InputError, InputErrors,
     RunError, defer_stop_signals, describe)
+from odosil.limits import (CYCLE_MS, FLANK_ERROR, PULSES_PER_REV, SPEED_MPS, TACHO_COUNT,
+    TIMER_START_US, WHEEL_DIAMETER_M, WHEEL_DIAMETER_TOLERANCE)
 from odosil.pipeline.outputs import (check_replaceable, commit_dir, jsonable, staging_dir,
     write_json)
 from odosil.pipeline.processes import binary_sha256, run_pipeline
@@ -125,11 +127,11 @@ MAPPING = Field("map", "a replay mapping file", fields={
                            minimum=0),
     }),
     "firmware": Field("map", "firmware parameters of the replay", {}, fields={
-        "cycle_ms": _f("firmware cycle", 10.0, minimum=0.1, maximum=1000.0),
-        "timer_start_us": Field("int", "HAL timer value at bench t = 0", 0, minimum=0,
-                                maximum=2**32 - 1),
+        "cycle_ms": _f("firmware cycle", 10.0, **CYCLE_MS.bounds()),
+        "timer_start_us": Field("int", "HAL timer value at bench t = 0", 0,
+                                **TIMER_START_US.bounds()),
         "wheel_diameter_tolerance": _f("relative wheel diameter uncertainty", 0.01,
-                                       minimum=0, maximum=0.2),
+                                       **WHEEL_DIAMETER_TOLERANCE.bounds()),
         "imu_present": Field("bool", "the firmware uses the IMU", True),
     }),
     "can": Field("map", "CAN identifiers of the recording", {}, fields={
@@ -165,16 +167,16 @@ MAPPING = Field("map", "a replay mapping file", fields={
         "wheels": Field("list", "one entry per tachometer (firmware parameters, and the "
                         "wheel model for reference_speed)", [], item=Field(
                             "map", "one tachometer", fields={
-                                "wheel_diameter_m": _f("wheel diameter", 0.92, minimum=0.1,
-                                                       maximum=2.0),
+                                "wheel_diameter_m": _f("wheel diameter", 0.92,
+                                                       **WHEEL_DIAMETER_M.bounds()),
                                 "pulses_per_rev": Field("int", "pulses per revolution per "
-                                                        "channel", 200, minimum=1,
-                                                        maximum=1024),
+                                                        "channel", 200,
+                                                        **PULSES_PER_REV.bounds()),
                                 "flank_error": _f("bound on an edge's position error, a "
                                                   "fraction of the edge spacing (the pulse "
                                                   "generator's datasheet figure; 0: an "
-                                                  "ideal disc)", 0.0, minimum=0,
-                                                  maximum=0.5),
+                                                  "ideal disc)", 0.0,
+                                                  **FLANK_ERROR.bounds()),
                             }), unique=False),
         "file": Field("str", "edges: a CAN log of their own holding the edge frames (an "
                       "export's edges.FORMAT; relative to this file), read beside the "
@@ -222,9 +224,14 @@ def load_mapping(path: str | Path) -> Mapping:
         if len(axes) != 3 or len({a[1] for a in axes}) != 3:
             v.problem("imu.axes", "three different sensor axes", describe(axes))
         n = len(data["tachometers"]["wheels"])
-        if data["tachometers"]["source"] != "none" and n not in (1, 2):
-            v.problem("tachometers.wheels", "1 or 2 tachometers", describe(
-                data["tachometers"]["wheels"]))
+        # the firmware is configured with exactly TACHO_COUNT tachometers (ODO_TACHO_MAX):
+        # it refused another count once the replay had started
+        if data["tachometers"]["source"] != "none" and n != TACHO_COUNT:
+            v.problem("tachometers.wheels", f"{TACHO_COUNT} tachometers (the firmware's "
+                      "count: SCMT reads two axles)", describe(data["tachometers"]["wheels"]))
+        elif n not in (0, TACHO_COUNT):
+            v.problem("tachometers.wheels", f"none or {TACHO_COUNT} tachometers (the "
+                      "firmware's count)", describe(data["tachometers"]["wheels"]))
         if data["reference"]["source"] == "file" and "file" not in data["reference"]:
             v.problem("reference.file", "a CSV file (reference.source is file)",
                       "nothing (required key)")
@@ -251,10 +258,18 @@ def load_mapping(path: str | Path) -> Mapping:
     return Mapping(path, data)
 
 
+def _field_of_wheel() -> Field:
+    return MAPPING.fields["tachometers"].fields["wheels"].item
+
+
 def firmware_params(m: Mapping) -> str:
+    """The firmware parameter file of a replay: the mapping's tachometers.wheels (without
+    them, tachometers.source none, the firmware's TACHO_COUNT tachometers of the default
+    wheel, to which no edge comes)."""
     fw, wheels = m.data["firmware"], m.data["tachometers"]["wheels"]
-    if m.data["tachometers"]["source"] == "none":
-        wheels = []
+    if not wheels:   # tachometers.source none: no edges reach the firmware's tachometers
+        default = {k: f.default for k, f in _field_of_wheel().fields.items()}
+        wheels = [default] * TACHO_COUNT
     lines = [f"# firmware parameters of replay {m.data['name']} (odosil {__version__})",
              f"cycle_us={m.cycle_ns // 1000}", f"tacho_count={len(wheels)}"]
     for i, w in enumerate(wheels):
@@ -380,9 +395,10 @@ MAX_PROBLEMS_SHOWN = 20
 # Recorder times beyond this are damage: with any offset and drift the bench time stays
 # inside int64 nanoseconds (2**63 ns = 9.2e9 s); 4e9 s is the year 2096 as a Unix time.
 MAX_RECORDER_TIME_S = 4e9
-# A speed sample beyond this is damage (twice the firmware's ODO_CFG_V_MAX_MPS, 125 m/s):
-# the wheel model of tachometers.source reference_speed turns speed into edges.
-MAX_SPEED_MPS = 250.0
+# A speed sample beyond this is damage (twice the firmware's ODO_CFG_V_MAX_MPS, 125 m/s,
+# odosil.limits.SPEED_MPS): the wheel model of tachometers.source reference_speed turns
+# speed into edges.
+MAX_SPEED_MPS = 2.0 * SPEED_MPS.hi
 # A run of at most this many records ahead of the timeline, followed by one back on it,
 # is taken as damaged times (time_base.max_jump_s, docs/replay.md).
 MAX_DAMAGED_RUN = 16

@@ -27,6 +27,8 @@ import yaml
 
 from odosil import __version__, paths
 from odosil.errors import InputError, InputErrors, describe
+from odosil.limits import (CYCLE_MS, FLANK_ERROR, PULSES_PER_REV, SPEED_MPS, TACHO_COUNT,
+    TIMER_START_US, WHEEL_DIAMETER_M, WHEEL_DIAMETER_TOLERANCE)
 from odosil.scenario import sensor_faults as sf, track3d
 from odosil.scenario.can_faults import FAULTS as CAN_FAULTS, check_faults, plant_faults
 from odosil.schema import (ABSENT, Field, MAX_LIST_ITEMS, REQUIRED, Validator,
@@ -54,8 +56,8 @@ ADHESION_MODELS = ("polach", "energy", "hysteretic")
 UNTIL_KEYS = ("speed_kmh", "distance_m", "time_s", "duration_s", "standstill")
 CAN_BITRATES = (125000, 250000, 500000, 1000000)
 KMH_PER_MPS = 3.6
-MAX_SPEED_KMH = 540.0    # the plant's 150 m/s
-TACHO_MAX = 2            # ODO_TACHO_MAX of firmware/include/odo/odo.h
+MAX_SPEED_KMH = SPEED_MPS.hi * KMH_PER_MPS    # ODO_CFG_V_MAX_MPS, 125 m/s (odosil.limits)
+TACHO_MAX = TACHO_COUNT  # ODO_TACHO_MAX of firmware/include/odo/odo.h (odosil.limits)
 
 
 def _f(doc: str, default: Any = REQUIRED, **kw: Any) -> Field:
@@ -73,7 +75,7 @@ DAVIS = {
     "c_N_per_mps2": _f("Davis resistance, term in speed squared", minimum=0),
 }
 WHEELSET = Field("map", "one wheelset, leading first", REQUIRED, fields={
-    "wheel_diameter_m": _f("true rolling diameter", minimum=0.1, maximum=3.0),
+    "wheel_diameter_m": _f("true rolling diameter (the firmware's configured diameter defaults to it: the same range)", **WHEEL_DIAMETER_M.bounds()),
     "inertia_kgm2": _f("polar moment of inertia of the wheelset",
                        minimum=0, exclusive_minimum=True),
     "powered": Field("bool", "driven by a traction motor"),
@@ -245,7 +247,7 @@ PHASE = Field("map", "one driver phase", REQUIRED, fields={
 TACHO = Field("map", "one tachometer (GIT)", REQUIRED, fields={
     "wheelset": Field("int", "wheelset it is on, 0-based, 0 leading", minimum=0),
     "pulses_per_rev": Field("int", "pulses per wheel revolution per channel",
-                            minimum=1, maximum=1024),
+                            **PULSES_PER_REV.bounds()),
     "tooth_error_sigma_rad": Field("float", "tooth-spacing error of the pulse disc, 1 sigma "
                                    "per flank, drawn per run (absent: none)", ABSENT, minimum=0,
                                    maximum=0.1),
@@ -383,26 +385,27 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
     "expected": EXPECTED,
     "firmware": _map("the odometry firmware's configuration", {
         "cycle_ms": _f("firmware cycle (a whole number of microseconds)", 10.0,
-                       minimum=1.0, maximum=100.0),
+                       **CYCLE_MS.bounds()),
         "algorithms": Field("list", "algorithms scored", ["scmt"],
                             item=Field("str", "algorithm", REQUIRED, choices=ALGORITHMS),
                             min_items=1, unique=True),
         "wheel_diameter_m": Field("number_or_list", "wheel diameter the firmware is "
                                   "configured with, one for all tachometers or one per "
                                   "tachometer (default: the true diameters)", ABSENT,
-                                  minimum=0.3, maximum=1.5),
+                                  **WHEEL_DIAMETER_M.bounds()),
         "wheel_diameter_tolerance": _f("relative uncertainty of the configured diameters "
-                                       "(0.01 = 1 %)", 0.01, minimum=0, maximum=0.2),
+                                       "(0.01 = 1 %)", 0.01,
+                                       **WHEEL_DIAMETER_TOLERANCE.bounds()),
         "tacho_flank_error": Field("number_or_list", "bound on an edge's position error the "
                                    "firmware is configured with, a fraction of the edge "
                                    "spacing, one for all tachometers or one per tachometer "
                                    "(default: each tachometer's own bound, tooth_error_max_rad "
                                    "over the edge spacing; 0 without tooth error)", ABSENT,
-                                   minimum=0, maximum=0.5),
+                                   **FLANK_ERROR.bounds()),
         "imu_present": Field("bool", "the firmware is told an IMU is fitted", True),
         "timer_start_us": Field("int", "HAL microsecond timer at t = 0 (test wrap-around "
-                                "with values near 4294967295)", 0, minimum=0,
-                                maximum=2**32 - 1),
+                                "with values near 4294967295)", 0,
+                                **TIMER_START_US.bounds()),
     }),
 })
 
@@ -831,7 +834,7 @@ STREAM_BYTES_PER_TACHO_CYCLE = 55
 STREAM_BYTES_PER_CAN_FRAME = 70
 STREAM_BYTES_PER_EDGE = 9
 EDGE_MARGIN = 1.5          # slip, slides and roll-backs turn the wheels beyond the track
-V_WHEEL_MAX_MPS = 125.0    # ODO_CFG_V_MAX_MPS: no wheel is read faster
+V_WHEEL_MAX_MPS = SPEED_MPS.hi    # ODO_CFG_V_MAX_MPS: no wheel is read faster
 # The most a run's two streams may be estimated to hold: 16 GiB (the 3-hour long-service
 # run: about 3 GiB); ODOSIL_MAX_STREAM_BYTES sets another limit.
 MAX_STREAM_BYTES = 16 * 1024 ** 3
