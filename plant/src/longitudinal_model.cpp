@@ -12,11 +12,11 @@ constexpr int kMaxWheelsets = 64;
 
 LongitudinalModel::LongitudinalModel(const VehicleParams& vehicle, const TrainParams& train,
                                      const Track& track)
-    : drive_(vehicle, train, DrivetrainLayout{kGlobalStates + kPhi, kStatesPerWheelset}),
+    : DrivetrainVehicleModel(vehicle, train, DrivetrainLayout{kGlobalStates + kPhi, kStatesPerWheelset},
+                             vehicle.wheelsets.size()),
       track_(track),
       contact_(vehicle.contact),
-      n_(static_cast<int>(vehicle.wheelsets.size())),
-      inputs_(static_cast<std::size_t>(n_)) {}
+      n_(static_cast<int>(vehicle.wheelsets.size())) {}
 
 void LongitudinalModel::initial_state(double v0_mps, const DriverCommand& cmd, double* y) const {
   y[0] = 0.0;

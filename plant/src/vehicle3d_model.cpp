@@ -418,12 +418,12 @@ Vehicle3dModel::Vehicle3dModel(const VehicleParams& vehicle, const TrainParams& 
                                const Track& zones, const TrackGeometry& geometry,
                                const Vehicle3dParams& p, const Vehicle3dSwitches& sw,
                                const double imu_lever_arm_m[3])
-    : drive_(vehicle, train, DrivetrainLayout{kWheelset0 + kPhi, kStatesPerWheelset}),
+    : DrivetrainVehicleModel(vehicle, train, DrivetrainLayout{kWheelset0 + kPhi, kStatesPerWheelset},
+                             kWheelsets),
       zones_(zones),
       geo_(geometry),
       p_(p),
-      sw_(sw),
-      inputs_(kWheelsets) {
+      sw_(sw) {
   const VehicleParams& veh = drive_.vehicle();
   if (veh.wheelsets.size() != static_cast<std::size_t>(kWheelsets))
     throw std::invalid_argument("vehicle.wheelsets: the full3d model needs 4 wheelsets (Bo-Bo), got " +

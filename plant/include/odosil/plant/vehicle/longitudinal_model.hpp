@@ -42,11 +42,12 @@
 #include "odosil/plant/core/vehicle_model.hpp"
 #include "odosil/plant/track/track.hpp"
 #include "odosil/plant/vehicle/drivetrain.hpp"
+#include "odosil/plant/vehicle/drivetrain_vehicle_model.hpp"
 #include "odosil/plant/vehicle/vehicle_params.hpp"
 
 namespace odosil::plant {
 
-class LongitudinalModel final : public VehicleModel {
+class LongitudinalModel final : public DrivetrainVehicleModel {
  public:
   static constexpr int kGlobalStates = 5;
   static constexpr int kStatesPerWheelset = 6;
@@ -59,7 +60,6 @@ class LongitudinalModel final : public VehicleModel {
   int num_wheelsets() const override { return n_; }
   static int index(int wheelset, WheelsetState s) { return kGlobalStates + kStatesPerWheelset * wheelset + s; }
   int wheel_angle_index(int i) const override { return index(i, kPhi); }
-  double wheel_radius_m(int i) const override { return drive_.radius_m(i); }
   double wheel_speed_mps(const double* y, int i) const override { return y[index(i, kOmega)] * wheel_radius_m(i); }
 
   void initial_state(double v0_mps, const DriverCommand& cmd, double* y) const override;
@@ -71,40 +71,23 @@ class LongitudinalModel final : public VehicleModel {
   double position_m(const double* y) const override { return y[0]; }
   double speed_mps(const double* y) const override { return y[2]; }
 
-  bool latched() const override { return latched_; }
   double hold_margin_N(const double* y, const DriverCommand& cmd) const override;
-  double standstill_speed_mps() const override { return kCoulombSpeed_mps; }
   void latch(double* y) override;
-  void release() override { latched_ = false; }
 
-  double equivalent_mass_kg() const override { return drive_.equivalent_mass_kg(); }
   double resistance_N(double s_m, double v_mps) const override;
-  double traction_force_limit_N(double v_mps) const override { return drive_.traction_force_limit_N(v_mps); }
-  double brake_force_limit_N() const override { return drive_.brake_force_limit_N(); }
 
-  // Discrete inputs of the controllers (held constant over a solver segment).
-  void set_valve_command(int wheelset, ValveCommand c) override { inputs_.valve[static_cast<std::size_t>(wheelset)] = c; }
-  ValveCommand valve_command(int wheelset) const override { return inputs_.valve[static_cast<std::size_t>(wheelset)]; }
-  void set_torque_factor(int wheelset, double k) override { inputs_.torque_factor[static_cast<std::size_t>(wheelset)] = k; }
-  double torque_factor(int wheelset) const override { return inputs_.torque_factor[static_cast<std::size_t>(wheelset)]; }
-
-  const Drivetrain& drivetrain() const { return drive_; }
   double axle_load_N() const { return drive_.axle_load_N(); }
-  double total_mass_kg() const { return drive_.total_mass_kg(); }
 
  private:
   // Per-wheelset forces at a state; fills the arrays of size n_.
   void wheelset_forces(const double* y, double* creep_force_N, double* creepage, double* mu,
                        double* brake_Nm) const;
 
-  // Constant (from the scenario):
-  const Drivetrain drive_;
+  // Constant (from the scenario); the drivetrain, its inputs and the latch are
+  // DrivetrainVehicleModel's:
   const Track& track_;
   const PolachContact contact_;
   const int n_;
-  // Changing between solver segments:
-  DrivetrainInputs inputs_;
-  bool latched_ = false;
 };
 
 }  // namespace odosil::plant

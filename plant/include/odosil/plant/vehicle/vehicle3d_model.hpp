@@ -107,6 +107,7 @@
 #include "odosil/plant/track/track.hpp"
 #include "odosil/plant/track/track_geometry.hpp"
 #include "odosil/plant/vehicle/drivetrain.hpp"
+#include "odosil/plant/vehicle/drivetrain_vehicle_model.hpp"
 #include "odosil/plant/vehicle/vehicle3d_params.hpp"
 #include "odosil/plant/vehicle/vehicle_params.hpp"
 
@@ -195,7 +196,7 @@ class WheelRailContact {
   double z0_m_ = 0.0;
 };
 
-class Vehicle3dModel final : public VehicleModel {
+class Vehicle3dModel final : public DrivetrainVehicleModel {
  public:
   static constexpr int kWheelsets = 4;
   static constexpr int kCarbody = 5;            ///< first carbody position state
@@ -222,7 +223,6 @@ class Vehicle3dModel final : public VehicleModel {
   static int hysteresis_index(int wheelset) { return kBaseStates + wheelset; }
   int num_wheelsets() const override { return kWheelsets; }
   int wheel_angle_index(int i) const override { return index(i, kPhi); }
-  double wheel_radius_m(int i) const override { return drive_.radius_m(i); }
   double wheel_speed_mps(const double* y, int i) const override { return y[index(i, kOmega)] * drive_.radius_m(i); }
 
   void initial_state(double v0_mps, const DriverCommand& cmd, double* y) const override;
@@ -232,21 +232,10 @@ class Vehicle3dModel final : public VehicleModel {
   double position_m(const double* y) const override { return y[0]; }
   double speed_mps(const double* y) const override { return y[2]; }
 
-  bool latched() const override { return latched_; }
   double hold_margin_N(const double* y, const DriverCommand& cmd) const override;
-  double standstill_speed_mps() const override { return kCoulombSpeed_mps; }
   void latch(double* y) override;
-  void release() override { latched_ = false; }
 
-  double equivalent_mass_kg() const override { return drive_.equivalent_mass_kg(); }
   double resistance_N(double s_m, double v_mps) const override;
-  double traction_force_limit_N(double v_mps) const override { return drive_.traction_force_limit_N(v_mps); }
-  double brake_force_limit_N() const override { return drive_.brake_force_limit_N(); }
-
-  void set_valve_command(int wheelset, ValveCommand c) override { inputs_.valve[static_cast<std::size_t>(wheelset)] = c; }
-  ValveCommand valve_command(int wheelset) const override { return inputs_.valve[static_cast<std::size_t>(wheelset)]; }
-  void set_torque_factor(int wheelset, double k) override { inputs_.torque_factor[static_cast<std::size_t>(wheelset)] = k; }
-  double torque_factor(int wheelset) const override { return inputs_.torque_factor[static_cast<std::size_t>(wheelset)]; }
 
   /// Everything a step computes, for tests and outputs.
   struct Detail {
@@ -256,10 +245,8 @@ class Vehicle3dModel final : public VehicleModel {
     double carbody_qdd[5] = {0, 0, 0, 0, 0};    ///< relative accelerations of the carbody
   };
   void evaluate(const double* y, const DriverCommand& cmd, double* ydot, Detail* d) const;
-  double total_mass_kg() const { return drive_.total_mass_kg(); }
   double bogie_mass_kg() const { return m_bogie_kg_; }
   const WheelRailContact& contact() const { return *contact_; }
-  const Drivetrain& drivetrain() const { return drive_; }
 
  private:
   // The steps of evaluate(), in order (vehicle3d_model.cpp).
@@ -271,8 +258,8 @@ class Vehicle3dModel final : public VehicleModel {
   double longitudinal_rates(const double* y, Bodies& B, double* ydot) const;
   void body_rates(const Bodies& B, double vdot, double* ydot, Detail& D) const;
 
-  // Constant (from the scenario):
-  const Drivetrain drive_;
+  // Constant (from the scenario); the drivetrain, its inputs and the latch are
+  // DrivetrainVehicleModel's:
   const Track& zones_;
   const TrackGeometry& geo_;
   const Vehicle3dParams p_;
@@ -281,9 +268,6 @@ class Vehicle3dModel final : public VehicleModel {
   double lever_arm_m_[3] = {0, 0, 0};
   double m_bogie_kg_ = 0.0;
   bool hysteresis_ = false;
-  // Changing between solver segments:
-  DrivetrainInputs inputs_;
-  bool latched_ = false;
 };
 
 }  // namespace odosil::plant
