@@ -130,10 +130,18 @@ def test_the_cycle_finder_finds_a_planted_cycle(tmp_path, monkeypatch):
         ["planted_cycle.a", "planted_cycle.b", "planted_cycle.c"], ["planted_cycle.selfish"]]
 
 
+# The one exception: odosil.cli imports the module of the sub-command that runs
+# (odosil.commands.NAME, in command_module), so that `odosil --version` and `--help` load
+# none of them. Written out as imports, these stay in the import graph that import-linter
+# and the cycle test read; odosil.commands is the layer below odosil.cli.
+LAZY_COMMAND_IMPORTS = ("odosil.cli", "odosil.commands")
+
+
 def test_imports_inside_functions_are_only_of_heavy_third_party_modules():
     """An odosil or standard-library import inside a function hides a dependency (it was
     how the old flat harness hid its import circle); only third-party modules that are
-    slow to import (matplotlib, distributed, optuna, ...) may wait until they are needed."""
+    slow to import (matplotlib, distributed, optuna, ...) may wait until they are needed,
+    and odosil.cli the sub-command modules (LAZY_COMMAND_IMPORTS)."""
     found = []
     for module, path in _modules():
         tree = ast.parse(path.read_text(encoding="utf-8"))
@@ -149,6 +157,9 @@ def test_imports_inside_functions_are_only_of_heavy_third_party_modules():
                     continue
                 for name in names:
                     root = name.split(".")[0]
+                    if (module, name.rpartition(".")[0] or name) == LAZY_COMMAND_IMPORTS or \
+                            (module, name) == LAZY_COMMAND_IMPORTS:
+                        continue
                     if root == "odosil" or root in sys.stdlib_module_names:
                         found.append(f"{module}:{node.lineno}: {name} inside {fn.name}()")
     assert found == []
@@ -209,3 +220,31 @@ def test_every_module_declares_what_it_exports(module, path):
     assert not [n for n in names if n not in bound | submodules], "names in __all__ not defined"
     assert not [n for n in names if n.startswith("_") and not n.startswith("__")], \
         "a private name in __all__"
+
+
+def test_the_cli_loads_a_sub_command_s_module_only_when_it_runs():
+    """`odosil --version` and `odosil run --help` import no odosil.commands module and none
+    of the heavy dependencies below them (they took 0.6 s when cli imported every command
+    at the top)."""
+    probe = ("import sys, runpy\n"
+             "sys.argv = ['odosil'] + sys.argv[1:]\n"
+             "try:\n    runpy.run_module('odosil.cli', run_name='__main__')\n"
+             "except SystemExit:\n    pass\n"
+             "loaded = sorted(m for m in sys.modules if m.startswith('odosil.commands.') or "
+             "m.split('.')[0] in ('numpy', 'yaml', 'cantools', 'matplotlib'))\n"
+             "print('LOADED', loaded, file=sys.stderr)\n")
+    for argv in (["--version"], ["run", "--help"]):
+        done = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True,
+                              text=True, timeout=60, cwd=REPO)
+        assert "LOADED []" in done.stderr, (argv, done.stderr)
+
+
+def test_every_sub_command_has_its_module():
+    from odosil import cli
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    assert sorted(sub.choices) == sorted(cli.COMMANDS)
+    for name in cli.COMMANDS:
+        module = cli.command_module(name)
+        assert module.__name__ == "odosil.commands." + name.replace("-", "_")
+        assert callable(module.command)

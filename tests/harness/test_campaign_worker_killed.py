@@ -92,7 +92,7 @@ def test_an_interrupted_campaign_says_how_many_runs_it_kept_and_the_command_that
         with CampaignStore(out_dir, fresh=True) as store:
             store.commit_run("r0", "sha", 1, {"id": "r0", "status": "passed"}, "", 1.0, 1.0)
         raise KeyboardInterrupt
-    monkeypatch.setattr("odosil.cli.run_campaign", interrupted)  # the command calls it
+    monkeypatch.setattr("odosil.commands.campaign.run_campaign", interrupted)  # the command calls it
     code = main(["campaign", str(camp_file), "--out", str(out), "--workers", "2"])
     err = capsys.readouterr().err
     assert code == 128 + 2
