@@ -5,7 +5,9 @@ firmware before issue #15 (each file says how: INS/GIT containment 0.68 with whe
 absorbed as a scale error, 0.002 with wheels worn inside the tolerance; the falsify-* files
 were found by `odosil falsify` and shrunk, each file says how); every file there is
 run through `odosil run` and must hold for both algorithms; SCMT's speed interval is checked
-too, with its known misses listed. Marked slow (about 1 min)."""
+too, with its known misses listed. The open-* files are violations found on later firmware
+and not yet fixed: their distance intervals hold, their INS/GIT speed misses are strict
+xfails (KNOWN_SPEED_MISSES). Marked slow (about 1.5 min)."""
 
 from __future__ import annotations
 
@@ -60,10 +62,16 @@ def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, 
     assert results[case][algorithm]["interval"]["containment"] == 1.0, case
 
 
-# KNOWN: none. (falsify-zupt-narrows-a-dead-reckoned-distance missed in 0.55 % of the cycles
+# KNOWN: the two open-* files below. (falsify-zupt-narrows-a-dead-reckoned-distance missed in 0.55 % of the cycles
 # from d195d2b until the flank-error bound: it holds since.) A case listed here is a strict
 # xfail with its reason.
-KNOWN_SPEED_MISSES: set[str] = set()
+# Open since 2026-12-25 (found on this session's firmware, holding on 8b0ac37: a regression of
+# the wheel judgement by the specific force, kept so that it is not lost; each file says what
+# is known): strict xfails until fixed.
+KNOWN_SPEED_MISSES: set[str] = {
+    "open-ins-speed-edge-rises-in-a-dead-reckoning-after-an-emergency-brake",
+    "open-ins-adhering-wheels-refused-below-a-high-filter-in-a-braking",
+}
 
 
 @pytest.mark.parametrize("case", CASES)
