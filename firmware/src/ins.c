@@ -540,6 +540,13 @@ static int32_t ins_force_phase(const ins_state_t *s, const ins_input_t *in, int8
     return phase;
 }
 
+/* The INS's acceleration is one a train can have (adhesion and gravity on the steepest
+   gradient); beyond it the INS itself is wrong (a pitch run away), and cannot judge a wheel. */
+static bool ins_accel_possible(const ins_state_t *s)
+{
+    return algo_absf(s->a) <= (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2);
+}
+
 /* The bound of wheel i's scale error by construction: the tolerance and the estimate, or
    interval_sigma of its balise calibration, whichever is the smaller. */
 static float ins_scale_bound(const ins_state_t *s, uint32_t i, float tol_d)
@@ -673,7 +680,7 @@ static bool ins_wheel_sides(const ins_state_t *s, const ins_input_t *in, uint32_
            own error (a pitch run away), not a phase: two axles that read the same then
            carry the speed, as before the filter ran away */
         bool agree = false;
-        if ((!sided) && (algo_absf(s->a) > (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
+        if ((!sided) && (!ins_accel_possible(s)) &&
             ins_axle_usable(&in->axle[(ODO_TACHO_MAX - 1U) - i]))
         {
             float vij;
@@ -708,7 +715,7 @@ static bool ins_wheel(ins_state_t *s, const ins_input_t *in, uint32_t i, float t
        flank_error 0.45 and 67 m/s, every one of a WSP braking), a narrower one refuses more,
        which the carried report holds. */
     if (cand && m->accel_valid && in->imu_ok &&
-        (algo_absf(s->a) <= (ODO_CFG_ADHESION_ACCEL_MPS2 + ODO_CFG_GRAVITY_GRADIENT_MAX_MPS2)) &&
+        ins_accel_possible(s) &&
         (algo_absf(m->a_mps2 - s->a) > q->wheel_accel_gate_mps2))
     {
         cand = false;

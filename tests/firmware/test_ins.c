@@ -145,6 +145,8 @@ static void rig_cycle(rig_t *r, double a, const double factor[2])
 }
 
 static const double ADHERE[2] = {1.0, 1.0};
+/* readings jumping threefold from one step to the next: accelerations no wheel can have */
+static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
 
 static const odo_report_t *ins_rep(const rig_t *r)
 {
@@ -165,6 +167,26 @@ static void rig_slide_never_rest(rig_t *r, int n, double a)
         }
     }
 }
+
+/* A start, then 30 s of traction at 0.3 m/s^2 on tachometers whose readings jump threefold from
+   one step to the next (refused from the first edges: the INS dead-reckons, and its speed
+   interval grows wider than any wheel gate), on a gradient of theta (nose up). */
+static void rig_dead_reckon_wide(rig_t *r, double theta)
+{
+    rig_init(r, 0.92, 0.92f, 0.01f);
+    r->theta = theta;
+    for (int k = 0; k < 300; k++)
+    {
+        rig_cycle(r, 0.0, ADHERE);
+    }
+    for (int k = 0; k < 3000; k++)
+    {
+        rig_cycle(r, 0.3, JUMP[k & 1]);
+    }
+    assert_true(r->speed_contained);
+    assert_true((ins_rep(r)->mode & ODO_MODE_DEAD_RECKONING) != 0U);
+}
+
 
 static void test_ins_tracks_constant_acceleration_closed_form(void **s)
 {
@@ -834,19 +856,8 @@ static void test_ins_locked_wheels_sliding_down_a_gradient_are_not_rest_while_th
 static void test_ins_locked_wheels_after_refused_wheels_are_not_rest_while_the_train_slides(void **s)
 {
     static rig_t r;
-    static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
     (void)s;
-    rig_init(&r, 0.92, 0.92f, 0.01f);
-    for (int k = 0; k < 300; k++)
-    {
-        rig_cycle(&r, 0.0, ADHERE);
-    }
-    for (int k = 0; k < 3000; k++)
-    {
-        rig_cycle(&r, 0.3, JUMP[k & 1]);
-    }
-    assert_true(r.speed_contained);
-    assert_true((ins_rep(&r)->mode & ODO_MODE_DEAD_RECKONING) != 0U);
+    rig_dead_reckon_wide(&r, 0.0);
     rig_slide_never_rest(&r, 4000, -0.12);
     assert_true(r.speed_contained);
     assert_true(r.contained);
@@ -1024,27 +1035,6 @@ static void test_ins_interval_holds_through_minutes_of_traction_on_creeping_whee
     assert_true(fabs((double)st.internal.ins.k[1]) <= 0.01 + 1e-6);
 }
 
-/* A start, then 30 s of traction at 0.3 m/s^2 on tachometers whose readings jump threefold from
-   one step to the next (refused from the first edges: the INS dead-reckons, and its speed
-   interval grows wider than any wheel gate), on a gradient of theta (nose up). */
-static void rig_dead_reckon_wide(rig_t *r, double theta)
-{
-    static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
-    rig_init(r, 0.92, 0.92f, 0.01f);
-    r->theta = theta;
-    for (int k = 0; k < 300; k++)
-    {
-        rig_cycle(r, 0.0, ADHERE);
-    }
-    for (int k = 0; k < 3000; k++)
-    {
-        rig_cycle(r, 0.3, JUMP[k & 1]);
-    }
-    assert_true((ins_rep(r)->mode & ODO_MODE_DEAD_RECKONING) != 0U);
-    assert_true((ins_rep(r)->v_max_mps - ins_rep(r)->v_min_mps) > 4.0f);
-    assert_true(r->speed_contained);
-}
-
 /* Requirement: the speed interval contains the truth in every cycle (firmware.md, outputs):
    wheels that slide together are not taken against an interval too wide to judge them because
    the train's acceleration looks like a coast. After 30 s of dead reckoning, on a 20 permille
@@ -1060,6 +1050,7 @@ static void test_ins_wheels_sliding_together_under_a_brake_that_holds_the_speed_
     static const double SLIDE[2] = {0.7, 0.7};
     (void)s;
     rig_dead_reckon_wide(&r, -0.02);
+    assert_true((ins_rep(&r)->v_max_mps - ins_rep(&r)->v_min_mps) > 4.0f); /* wider than any wheel gate */
     for (int k = 0; k < 1000; k++)
     {
         rig_cycle(&r, 0.0, SLIDE);
@@ -1083,6 +1074,7 @@ static void test_ins_wheels_sliding_while_the_train_accelerates_down_a_gradient_
     static const double SLIDE[2] = {0.5, 0.5};
     (void)s;
     rig_dead_reckon_wide(&r, -0.04);
+    assert_true((ins_rep(&r)->v_max_mps - ins_rep(&r)->v_min_mps) > 4.0f); /* wider than any wheel gate */
     for (int k = 0; k < 1000; k++)
     {
         rig_cycle(&r, (9.80665 * sin(0.04)) - 0.2, SLIDE);
@@ -1104,7 +1096,6 @@ static void test_ins_wheels_sliding_while_the_train_accelerates_down_a_gradient_
 static void test_ins_speed_interval_holds_after_a_pitch_run_away_from_a_start_in_motion(void **s)
 {
     static rig_t r;
-    static const double JUMP[2][2] = {{1.0, 1.0}, {3.0, 3.0}};
     (void)s;
     rig_init(&r, 0.92, 0.92f, 0.01f);
     r.gyro_bias[1] = 0.03;
