@@ -11,6 +11,13 @@
 #define ODO_CFG_CAN_STALE_US         50000U   /**< an IMU frame older than this at the step is stale */
 #define ODO_CFG_IMU_TIMEOUT_US       100000U  /**< no valid IMU frame for this long: IMU lost */
 #define ODO_CFG_RADAR_TIMEOUT_US     200000U  /**< no RADAR_SPEED frame for this long (5 frames at 25 Hz): radar lost */
+#define ODO_CFG_IMU_PERIOD_MAX_US    20000U   /**< longest period of IMU_ACCEL and IMU_GYRO (50 Hz, the slowest IMU the
+                                                   INS is specified for) [us] */
+#define ODO_CFG_RADAR_PERIOD_MAX_US  50000U   /**< longest period of RADAR_SPEED (20 Hz, the slowest radar of the
+                                                   specification) [us] */
+#define ODO_CFG_CAN_TX_BUFFER_FRAMES 3U       /**< frames a sender may hold for the bus (its transmit mailboxes): after a
+                                                   silence longer than its period bound plus ODO_CFG_CAN_STALE_US, this
+                                                   many frames of the stream are not used */
 #define ODO_CFG_RADAR_MIN_QUALITY    12U      /**< radar quality figure (0..15) below this: poor surface, speed not used */
 #define ODO_CFG_GNSS_TIMEOUT_US      3000000U /**< no GNSS_PVT frame for this long (3 fixes at 1 Hz): no fix */
 #define ODO_CFG_TACHO_DEAD_US        3000000U /**< a tachometer silent this long while the other axle rolls: dead (both channels) */

@@ -58,6 +58,39 @@ static int16_t canrx_le_i16(const uint8_t *b)
     return s;
 }
 
+static void canrx_stream_init(canrx_stream_t *st)
+{
+    st->have_rx = false;
+    st->last_rx_us = 0U;
+    st->held = 0U;
+}
+
+/* Arrival of a frame of a periodic stream whose sender sends at least every period_max_us:
+   true when the frame may be used as to its age. A frame continuing the stream after a
+   longer silence than period_max_us + ODO_CFG_CAN_STALE_US was sent no later than
+   period_max_us after the last one received, so it is stale however fresh its rx stamp; so
+   may be every frame the sender's transmit buffer held through the silence. The first
+   ODO_CFG_CAN_TX_BUFFER_FRAMES frames received after the silence are therefore not used,
+   whatever their checks give (a corrupted one was one of them too). Wrap-safe. */
+static bool canrx_arrival(canrx_state_t *rx, canrx_stream_t *st, const odo_hal_can_frame_t *f,
+                          uint32_t period_max_us)
+{
+    bool fresh = true;
+    if (st->have_rx && ((f->rx_us - st->last_rx_us) > (period_max_us + ODO_CFG_CAN_STALE_US)))
+    {
+        st->held = ODO_CFG_CAN_TX_BUFFER_FRAMES;
+    }
+    st->have_rx = true;
+    st->last_rx_us = f->rx_us;
+    if (st->held > 0U)
+    {
+        st->held--;
+        rx->status |= ODO_SS_CAN_STALE;
+        fresh = false;
+    }
+    return fresh;
+}
+
 odo_status_t canrx_init(canrx_state_t *rx)
 {
     uint32_t i;
@@ -69,6 +102,9 @@ odo_status_t canrx_init(canrx_state_t *rx)
     rx->accel_e2e.last_counter = 0U;
     rx->gyro_e2e.have_counter = false;
     rx->gyro_e2e.last_counter = 0U;
+    canrx_stream_init(&rx->accel_arrival);
+    canrx_stream_init(&rx->gyro_arrival);
+    canrx_stream_init(&rx->radar_arrival);
     rx->last_accel_us = 0U;
     rx->last_gyro_us = 0U;
     rx->have_accel = false;
@@ -149,14 +185,20 @@ static uint32_t canrx_e2e_status(e2e_result_t r)
     return s;
 }
 
-/* E2E and age of one frame: true when it may be decoded; otherwise the reason is in status. */
-static bool canrx_accept(canrx_state_t *rx, e2e_rx_state_t *e2e, const odo_hal_can_frame_t *f, uint32_t now_us)
+/* E2E and age of one frame: true when it may be decoded; otherwise the reason is in status.
+   `arrived` is false for a frame set aside by canrx_arrival (its E2E state is still kept). */
+static bool canrx_accept(canrx_state_t *rx, e2e_rx_state_t *e2e, const odo_hal_can_frame_t *f, uint32_t now_us,
+                         bool arrived)
 {
     const e2e_result_t r = e2e_check(e2e, (uint16_t)f->id, f->data, f->dlc);
     bool ok = false;
     if (r != E2E_OK)
     {
         rx->status |= canrx_e2e_status(r);
+    }
+    else if (!arrived)
+    {
+        /* reason (ODO_SS_CAN_STALE) in status */
     }
     else if ((now_us - f->rx_us) > ODO_CFG_CAN_STALE_US)
     {
@@ -174,7 +216,8 @@ static bool canrx_accept(canrx_state_t *rx, e2e_rx_state_t *e2e, const odo_hal_c
    ODO_CFG_RADAR_MIN_QUALITY (a poor surface biases the reading: not used). */
 static void canrx_radar(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32_t now_us)
 {
-    if (canrx_accept(rx, &rx->radar_e2e, f, now_us))
+    const bool arrived = canrx_arrival(rx, &rx->radar_arrival, f, ODO_CFG_RADAR_PERIOD_MAX_US);
+    if (canrx_accept(rx, &rx->radar_e2e, f, now_us, arrived))
     {
         const uint32_t q = ((uint32_t)f->data[1] >> 4U) & 0x0FU;
         const uint32_t raw = (uint32_t)f->data[2] | ((uint32_t)f->data[3] << 8U);
@@ -199,7 +242,7 @@ static void canrx_radar(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32_
    accuracy nibble [m]. Decoded and checked for health only: not fused (firmware/README.md). */
 static void canrx_gnss(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32_t now_us)
 {
-    if (canrx_accept(rx, &rx->gnss_e2e, f, now_us))
+    if (canrx_accept(rx, &rx->gnss_e2e, f, now_us, true))
     {
         const bool valid = (((uint32_t)f->data[1] & 0x10U) != 0U);
         const uint32_t dir = ((uint32_t)f->data[1] >> 5U) & 0x03U;
@@ -245,6 +288,7 @@ static void canrx_balise(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32
 odo_status_t canrx_frame(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32_t now_us)
 {
     bool is_accel;
+    bool arrived;
     e2e_rx_state_t *e2e;
     if ((rx == NULL) || (f == NULL))
     {
@@ -271,7 +315,8 @@ odo_status_t canrx_frame(canrx_state_t *rx, const odo_hal_can_frame_t *f, uint32
     }
     is_accel = (f->id == CANRX_ID_IMU_ACCEL);
     e2e = is_accel ? &rx->accel_e2e : &rx->gyro_e2e;
-    if (!canrx_accept(rx, e2e, f, now_us))
+    arrived = canrx_arrival(rx, is_accel ? &rx->accel_arrival : &rx->gyro_arrival, f, ODO_CFG_IMU_PERIOD_MAX_US);
+    if (!canrx_accept(rx, e2e, f, now_us, arrived))
     {
         /* reason in status */
     }

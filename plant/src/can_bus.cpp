@@ -95,10 +95,18 @@ void CanBus::send(const odosil_lcm::can_frame_t& frame, std::int64_t ready_ns) {
       case CanFault::Kind::kBabble: break;
     }
   }
+  // The sender's transmit buffer: frames that ended by ready_ns have left it.
+  std::deque<std::int64_t>& buffer = tx_buffer_end_ns_[id];
+  while (!buffer.empty() && buffer.front() <= ready_ns) buffer.pop_front();
+  if (buffer.size() >= kTxBufferFrames) {
+    ++stats_.tx_buffer_full;
+    return;
+  }
   // Arbitration against the babbler, then the frame itself.
   babble_until(ready_ns, id, false);
   odosil_lcm::can_frame_t rx = frame;
   rx.t_ns = put_on_bus(ready_ns, frame.dlc);
+  buffer.push_back(rx.t_ns);
   if (corrupt_bit >= 0) {
     rx.data[corrupt_bit / 8] = static_cast<std::int8_t>(
         static_cast<std::uint8_t>(rx.data[corrupt_bit / 8]) ^ static_cast<std::uint8_t>(1U << (corrupt_bit % 8)));
@@ -110,6 +118,7 @@ void CanBus::send(const odosil_lcm::can_frame_t& frame, std::int64_t ready_ns) {
     babble_until(bus_free_ns_, id, false);
     odosil_lcm::can_frame_t again = rx;
     again.t_ns = put_on_bus(bus_free_ns_, frame.dlc);
+    buffer.back() = again.t_ns;  // the mailbox is busy until the repeat has gone
     received_.push_back(again);
     ++stats_.duplicated;
   }

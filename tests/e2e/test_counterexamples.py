@@ -53,7 +53,8 @@ def test_the_counterexamples_of_issue_15_are_kept():
             "falsify-slipping-wheels-taken-under-traction-against-a-roll-back",
             "falsify-pitch-run-away-at-rest",
             "falsify-re-adhering-wheel-taken-after-an-emergency-brake",
-            "falsify-wheel-at-the-tolerance-taken-after-a-long-dead-reckoning"} <= set(CASES), CASES
+            "falsify-wheel-at-the-tolerance-taken-after-a-long-dead-reckoning",
+            "falsify-radar-frames-held-by-a-babble-taken-as-fresh"} <= set(CASES), CASES
 
 
 @pytest.mark.parametrize("case", CASES)

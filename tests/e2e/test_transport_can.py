@@ -186,10 +186,13 @@ def test_a_babbling_node_over_udpm_gives_the_same_firmware_outputs_as_the_pipe(b
              for t in ("pipe", "udpm")]
     assert codes[0] in (0, 1) and codes[1] == codes[0]
     import lcm
+    from odosil import lcmtypes
+    can_frame_t = lcmtypes.types().can_frame_t
     log = lcm.EventLog(str(tmp_path / "pipe" / "inputs.lcmlog"), "r")
-    n_can = sum(1 for ev in log if ev.channel == "ODOSIL_CAN0")
+    n_babble = sum(1 for ev in log if ev.channel == "ODOSIL_CAN0"
+                   and can_frame_t.decode(ev.data).id == 0x050)
     log.close()
-    assert n_can > 1934 + 0.5 * 500000 / 111 * 0.9  # the babble is on the bus
+    assert n_babble > 0.5 * 500000 / 111 * 0.9  # the babble is on the bus
     assert (tmp_path / "udpm" / "inputs.lcmlog").read_bytes() == \
         (tmp_path / "pipe" / "inputs.lcmlog").read_bytes()
     assert (tmp_path / "udpm" / "reports.lcmlog").read_bytes() == \

@@ -1,6 +1,7 @@
 /* Requirements: IMU, RADAR_SPEED and GNSS_PVT frames decoded per interfaces/can/odosil.dbc; bad
  * CRC, repeated or skipped counter and stale frames rejected with status bits; IMU and radar
- * timeouts; a radar speed used only when valid, with a direction and a good quality. */
+ * timeouts; a radar speed used only when valid, with a direction and a good quality; the frames
+ * a sender's transmit buffer held through a silence of its stream not used. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -276,6 +277,77 @@ static void test_canrx_radar_bad_crc_and_stale_frames_rejected(void **s)
     assert_true(rx.status & ODO_SS_CAN_STALE);
 }
 
+/* A radar at 25 Hz is held off the bus for 9.4 s (a babbling node, the case of falsify run
+   r000054): its transmit buffer then sends the three frames it held, counters running on
+   and rx stamps fresh, and they read the speed of 9.4 s before. None of them may be used;
+   the stream is used again from the first frame sent after the silence. */
+static void test_canrx_frames_that_waited_out_a_silence_are_not_used(void **s)
+{
+    canrx_state_t rx;
+    uint32_t k;
+    const uint32_t end_us = 213200000U; /* the silence: 203.8 s to 213.2 s */
+    (void)s;
+    fake_reset();
+    canrx_init(&rx);
+    for (k = 0U; k < 5U; k++) /* the stream before: 40 ms apart, 40.00 km/h */
+    {
+        radar_frame((uint8_t)k, 15U, 4000U, 1U, 1U, 203640000U + (40000U * k));
+        step_all(&rx, 203640000U + (40000U * k) + 1000U);
+        assert_true(rx.radar_pending);
+    }
+    for (k = 0U; k < ODO_CFG_CAN_TX_BUFFER_FRAMES; k++) /* 40.00 km/h, 9.4 s old */
+    {
+        radar_frame((uint8_t)(5U + k), 15U, 4000U, 1U, 1U, end_us + (230U * k));
+        step_all(&rx, end_us + (230U * k) + 100U);
+        assert_false(rx.radar_pending);
+        assert_true(rx.status & ODO_SS_CAN_STALE);
+        assert_false(rx.status & (ODO_SS_CAN_COUNTER_ERROR | ODO_SS_CAN_CRC_ERROR));
+    }
+    radar_frame(8U, 15U, 4300U, 1U, 1U, end_us + 20000U); /* sent after the silence: 43.00 km/h */
+    step_all(&rx, end_us + 21000U);
+    assert_true(rx.radar_pending);
+    assert_float_equal(rx.radar_v_mps, 43.0 / 3.6, 1e-4);
+    assert_false(rx.status & ODO_SS_CAN_STALE);
+}
+
+/* The same for the IMU, at 100 Hz, and a silence just over the bound: the frames are not
+   averaged into the acceleration. A gap within the period bound sets nothing aside. */
+static void test_canrx_imu_frames_that_waited_out_a_silence_are_not_used(void **s)
+{
+    canrx_state_t rx;
+    bool ok;
+    uint32_t k;
+    const uint32_t gap_us = ODO_CFG_IMU_PERIOD_MAX_US + ODO_CFG_CAN_STALE_US + 1U;
+    (void)s;
+    fake_reset();
+    canrx_init(&rx);
+    fake_imu_accel(0U, 0.5f, 10000U);
+    canrx_begin_step(&rx);
+    { odo_hal_can_frame_t f = take(); canrx_frame(&rx, &f, 10100U); }
+    canrx_end_step(&rx, 10100U, &ok);
+    assert_true(ok);
+    fake_imu_accel(1U, 0.5f, 10000U + ODO_CFG_IMU_PERIOD_MAX_US); /* a slow IMU's gap: used */
+    canrx_begin_step(&rx);
+    { odo_hal_can_frame_t f = take(); canrx_frame(&rx, &f, 10100U + ODO_CFG_IMU_PERIOD_MAX_US); }
+    canrx_end_step(&rx, 10100U + ODO_CFG_IMU_PERIOD_MAX_US, &ok);
+    assert_int_equal(rx.accel_n, 1);
+    assert_false(rx.status & ODO_SS_CAN_STALE);
+    canrx_begin_step(&rx);
+    for (k = 0U; k < ODO_CFG_CAN_TX_BUFFER_FRAMES; k++) /* held through the silence: -3.0 */
+    {
+        odo_hal_can_frame_t f;
+        fake_imu_accel((uint8_t)(2U + k), -3.0f, 10000U + ODO_CFG_IMU_PERIOD_MAX_US + gap_us + (230U * k));
+        f = take();
+        canrx_frame(&rx, &f, 10000U + ODO_CFG_IMU_PERIOD_MAX_US + gap_us + 1000U);
+    }
+    fake_imu_accel(5U, 0.25f, 10000U + ODO_CFG_IMU_PERIOD_MAX_US + gap_us + 900U);
+    { odo_hal_can_frame_t f = take(); canrx_frame(&rx, &f, 10000U + ODO_CFG_IMU_PERIOD_MAX_US + gap_us + 1000U); }
+    canrx_end_step(&rx, 10000U + ODO_CFG_IMU_PERIOD_MAX_US + gap_us + 1000U, &ok);
+    assert_true(rx.status & ODO_SS_CAN_STALE);
+    assert_int_equal(rx.accel_n, 1);
+    assert_float_equal(rx.accel_mps2[0], 0.25, 1e-6);
+}
+
 /* GNSS_PVT by the DBC: Valid 12|1, Direction 13|2, Position 16|32 signed (0.01 m), Speed 48|12
    (0.1 km/h), Accuracy 60|4 (m). */
 static void test_canrx_decodes_gnss_pvt_per_dbc_and_reports_no_fix(void **s)
@@ -330,6 +402,8 @@ int main(void)
         cmocka_unit_test(test_canrx_radar_poor_quality_invalid_or_no_direction_is_not_used),
         cmocka_unit_test(test_canrx_radar_bad_crc_and_stale_frames_rejected),
         cmocka_unit_test(test_canrx_decodes_gnss_pvt_per_dbc_and_reports_no_fix),
+        cmocka_unit_test(test_canrx_frames_that_waited_out_a_silence_are_not_used),
+        cmocka_unit_test(test_canrx_imu_frames_that_waited_out_a_silence_are_not_used),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

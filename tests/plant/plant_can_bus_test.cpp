@@ -183,6 +183,36 @@ TEST(CanBusFaults, BabblingHighPriorityNodeDelaysLowerPriorityFramesToTheEndOfTh
   for (std::size_t i = 1; i < rx.size(); ++i) EXPECT_GE(rx[i].t_ns - rx[i - 1].t_ns, 222000);  // no overlap
 }
 
+// A sender's transmit buffer holds three frames (the mailboxes of a bxCAN controller): a
+// 40 ms radar-like stream under a 1 s babble keeps the three frames offered first, drops the
+// 22 offered while they wait, and sends the first frame offered after the window at once.
+TEST(CanBusFaults, ABabbleLeavesAtMostThreeFramesOfAnIdentifierWaiting) {
+  CanFault f;
+  f.kind = CanFault::Kind::kBabble;
+  f.from_ns = 10 * kMs;
+  f.until_ns = 1010 * kMs;
+  f.babble_id = 0x000;
+  CanBus bus(500000, {f}, 1);
+  for (int k = 0; k < 40; ++k) bus.send(frame(0x110, static_cast<std::uint8_t>(k)), (20 + 40 * k) * kMs);
+  std::vector<int> counters;
+  std::vector<std::int64_t> ends;
+  for (const auto& r : drain(bus, 2000 * kMs)) {
+    if (r.id != 0x110) continue;
+    counters.push_back(r.data[1] & 0x0F);
+    ends.push_back(r.t_ns);
+  }
+  // offered at 20 + 40 k ms: k = 0..24 inside the window (k = 24 at 980 ms), 25..39 after it
+  // (k = 25 at 1020 ms, when the three waiting frames have gone out just after 1010 ms).
+  ASSERT_EQ(counters.size(), 3U + 15U);
+  EXPECT_EQ(counters[0], 0);
+  EXPECT_EQ(counters[1], 1);
+  EXPECT_EQ(counters[2], 2);
+  EXPECT_EQ(counters[3], 25 & 0x0F);  // the alive counter skips the 22 frames not sent
+  EXPECT_GT(ends[0], 1010 * kMs);     // the three waited to the end of the window
+  EXPECT_LT(ends[2], 1012 * kMs);
+  EXPECT_EQ(bus.stats().tx_buffer_full, 22U);
+}
+
 TEST(CanBusFaults, HigherPriorityFrameWinsArbitrationAgainstTheBabbler) {
   CanFault f;
   f.kind = CanFault::Kind::kBabble;

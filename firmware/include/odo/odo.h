@@ -83,7 +83,7 @@ typedef enum
 #define ODO_SS_IMU_TIMEOUT         0x00040000U /**< no valid IMU_ACCEL frame for ODO_CFG_IMU_TIMEOUT_US */
 #define ODO_SS_CAN_CRC_ERROR       0x00080000U /**< an IMU, radar or GNSS frame failed its CRC this cycle */
 #define ODO_SS_CAN_COUNTER_ERROR   0x00100000U /**< an IMU, radar or GNSS frame had a repeated or skipped alive counter this cycle */
-#define ODO_SS_CAN_STALE           0x00200000U /**< an IMU, radar or GNSS frame was older than ODO_CFG_CAN_STALE_US this cycle */
+#define ODO_SS_CAN_STALE           0x00200000U /**< an IMU, radar or GNSS frame was older than ODO_CFG_CAN_STALE_US this cycle, or was one of the first frames of its stream after a silence (it may have waited through it) */
 #define ODO_SS_CAN_BAD_FRAME       0x00400000U /**< an IMU, radar or GNSS frame had a wrong DLC or format this cycle */
 #define ODO_SS_IMU_SATURATED       0x00800000U /**< an accelerometer axis at full scale */
 #define ODO_SS_IMU_FAULT           0x01000000U /**< the IMU's own status nibble is not 0 */
@@ -249,11 +249,25 @@ typedef struct
     uint32_t rx_us;         /**< timer at reception [us] */
 } canrx_balise_t;
 
+/** Arrival of one periodic frame stream (canrx_ module): its frames have no time stamp, so
+    the frames after a silence may be ones that waited through it in the sender's transmit
+    buffer; the receiver does not use those (firmware/README.md, "Frames that waited out a
+    silence"). */
+typedef struct
+{
+    bool     have_rx;        /**< a frame of the stream was received since power-up */
+    uint32_t last_rx_us;     /**< rx stamp of the last frame received (whatever its checks gave) */
+    uint32_t held;           /**< frames still to be set aside after the last silence */
+} canrx_stream_t;
+
 /** CAN receive state (canrx_ module). */
 typedef struct
 {
     e2e_rx_state_t accel_e2e;
     e2e_rx_state_t gyro_e2e;
+    canrx_stream_t accel_arrival;
+    canrx_stream_t gyro_arrival;
+    canrx_stream_t radar_arrival;
     uint32_t last_accel_us;  /**< rx stamp of the last accepted IMU_ACCEL */
     uint32_t last_gyro_us;   /**< rx stamp of the last accepted IMU_GYRO */
     bool     have_accel;

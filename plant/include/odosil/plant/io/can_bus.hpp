@@ -24,10 +24,20 @@
 //             frames with a higher identifier than the babbler wait to the end of the window,
 //             those with a lower one get through between two babble frames. The babble
 //             frames are received too (they are traffic on the bus).
+//
+// Transmit buffers. Each identifier's sender holds at most kTxBufferFrames frames waiting
+// for the bus (a CAN controller's transmit mailboxes: three in ST's bxCAN, for example).
+// A frame is in its buffer from its ready
+// time to its end of frame. A frame offered while the buffer is full is not sent (counted in
+// tx_buffer_full): its sender has already counted it, so the receiver sees the alive counter
+// skip. Without this bound a babble would queue every frame of its window and deliver
+// seconds-old frames back to back after it, which no controller does.
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <deque>
+#include <map>
 #include <vector>
 
 #include <odosil_lcm/can_frame_t.hpp>
@@ -45,11 +55,13 @@ struct CanBusStats {
   std::uint64_t duplicated = 0;
   std::uint64_t jittered = 0;
   std::uint64_t babble_frames = 0;
+  std::uint64_t tx_buffer_full = 0;  ///< frames not sent: their identifier's buffer was full
 };
 
 class CanBus {
  public:
   static constexpr int kIntermissionBits = 3;
+  static constexpr std::size_t kTxBufferFrames = 3;  ///< frames one identifier may have waiting
   explicit CanBus(std::int64_t bitrate_bps, std::vector<CanFault> faults = {},
                   std::uint64_t seed = 0);
 
@@ -90,6 +102,8 @@ class CanBus {
   std::vector<CanFault> faults_;
   Prng prng_;
   std::deque<odosil_lcm::can_frame_t> received_;
+  /// per identifier: end-of-frame times of its frames still in the transmit buffer
+  std::map<std::uint32_t, std::deque<std::int64_t>> tx_buffer_end_ns_;
   CanBusStats stats_;
 };
 
