@@ -216,9 +216,10 @@ PlantInput parse_plant_input_text(const std::string& text, const std::string& fi
   input_detail::read_sensors(r, doc, in);
 
   // switches
-  const json& sw = r.sub(doc, "", "switches", {"wsp", "anti_slip"});
+  const json& sw = r.sub(doc, "", "switches", {"wsp", "anti_slip", "end_at_max_duration"});
   in.wsp_enabled = r.boolean(sw, "switches", "wsp");
   in.anti_slip_enabled = r.boolean(sw, "switches", "anti_slip");
+  if (sw.contains("end_at_max_duration")) in.end_at_max_duration = r.boolean(sw, "switches", "end_at_max_duration");
   return in;
 }
 

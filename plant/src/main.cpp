@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "odosil-plant: %.3f s simulated, %lld cycles, %ld solver steps, %llu edges\n",
                    r.simulated_s, static_cast<long long>(r.cycles), r.solver_steps,
                    static_cast<unsigned long long>(r.edges));
+    if (r.exit_code == 0 && !r.message.empty())
+      std::fprintf(stderr, "odosil-plant: %s (t = %.6f s)\n", r.message.c_str(), r.simulated_s);
     if (r.exit_code != 0) std::fprintf(stderr, "odosil-plant: run did not finish: %s (t = %.6f s)\n",
                                        r.message.c_str(), r.simulated_s);
     return r.exit_code;

@@ -578,8 +578,12 @@ bool PlantRun::end_of_step(Integrator::Result res, double tb, bool cut, const Co
     return true;
   }
   if (res == Integrator::Result::kStop && final_tick_ < 0) {
-    result_.exit_code = 1;
-    result_.message = "max_duration_s reached before the last phase ended";
+    if (in_.end_at_max_duration) {
+      result_.message = "ended at max_duration_s before the last phase ended (switches.end_at_max_duration)";
+    } else {
+      result_.exit_code = 1;
+      result_.message = "max_duration_s reached before the last phase ended";
+    }
     return false;
   }
   if (res == Integrator::Result::kRoot) return on_root(tb);

@@ -142,6 +142,38 @@ def test_bench_error_max_duration_before_the_last_phase_exits_3_and_keeps_its_lo
     assert main(["run", str(tmp_path / "too-short.yaml"), "--out", str(out)]) == 3
 
 
+def test_a_reversal_the_train_cannot_complete_is_scored_with_end_at_max_duration(built, tmp_path):
+    """Issue #15: a generated scenario whose train cannot stop (a reversal's brake on a
+    40 permille descent at mu 0.02: mu g = 0.20 m/s^2 against gravity's 0.39) never ends its
+    last phase: 2 of the 60 runs of seed 15 were bench errors, checked by nothing. With
+    `end_at_max_duration` the run ends at max_duration_s and is scored (result.json, the
+    intervals' containment); without it, it stays an error (exit 3)."""
+    doc = {"name": "runaway-reversal", "seed": 5, "max_duration_s": 20.0,
+           "vehicle": {"preset": "hs-bobo"},
+           "train": {"trailing_mass_kg": 300000, "trailing_brake_decel_mps2": 0.9},
+           "track": {"length_m": 4000, "gradient": [{"from_m": 0, "permille": -40}],
+                     "adhesion": [{"from_m": 0, "mu": 0.02}]},
+           "driver": {"initial_speed_kmh": 40,
+                      "phases": [{"mode": "reversal", "until": {"standstill": True}}]},
+           "sensors": {"tachometers": [{"wheelset": 0, "pulses_per_rev": 100},
+                                       {"wheelset": 3, "pulses_per_rev": 100}]},
+           "firmware": {"cycle_ms": 10, "algorithms": ["scmt", "ins_git"]}}
+    (tmp_path / "error.yaml").write_text(yaml.safe_dump(doc))
+    assert main(["run", str(tmp_path / "error.yaml"), "--out", str(tmp_path / "e"),
+                 "--keep-streams", "none"]) == 3
+    doc["end_at_max_duration"] = True
+    (tmp_path / "scored.yaml").write_text(yaml.safe_dump(doc))
+    out = tmp_path / "s"
+    assert main(["run", str(tmp_path / "scored.yaml"), "--out", str(out)]) in (0, 1)
+    data = json.loads((out / "result.json").read_text())
+    assert {r["algorithm"] for r in data["results"]} == {"scmt", "ins_git"}
+    by = {r["algorithm"]: r for r in data["results"]}
+    assert by["ins_git"]["interval"]["containment"] == 1.0
+    t = load_npz(out / "trace.npz")
+    assert abs(float(t["t_s"][-1]) - 20.0) < 0.011 and float(t["v_true_mps"][-1]) > 40 / 3.6
+    assert "ended at max_duration_s" in (out / "logs" / "plant.stderr.log").read_text()
+
+
 def test_run_record_names_firmware_revision_standard_date_and_host(nominal_runs):
     """Issue #17 (a test record): the firmware's source revision (git, `-dirty` when
     firmware/ has uncommitted changes) in result.json's meta and junit.xml, the standard

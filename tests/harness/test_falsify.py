@@ -156,6 +156,8 @@ def test_every_point_of_the_default_space_is_a_valid_scenario_and_spans_it(tmp_p
     n = 400
     for sc in _points(path, n):
         SP.validate_point(sc, sc["name"])  # raises InputErrors naming the key
+        # a reversal the train cannot complete ends the run at max_duration_s, scored
+        assert sc["end_at_max_duration"] is True
         fw = sc["firmware"]
         assert fw["algorithms"] == ["scmt", "ins_git"]
         cfg, tol = fw["wheel_diameter_m"], fw["wheel_diameter_tolerance"]

@@ -146,5 +146,21 @@ TEST(Driver, MaxDurationReachedIsExit1) {
   EXPECT_EQ(r.result.exit_code, 1);
 }
 
+// switches.end_at_max_duration: the same run is a finished one, every cycle up to
+// max_duration_s emitted (100 cycles of 10 ms in 1 s) and the stream closed by a tick.
+TEST(Driver, MaxDurationEndsTheRunWhenEndAtMaxDurationIsSet) {
+  nlohmann::json in = nominal_input();
+  in["max_duration_s"] = 1.0;
+  in["switches"]["end_at_max_duration"] = true;
+  in["driver"]["phases"] = {{{"mode", "coast"}, {"until", {{"duration_s", 5.0}}}}};
+  const PlantRun r = run(in, "end_at_max_duration");
+  EXPECT_EQ(r.result.exit_code, 0) << r.result.message;
+  int ticks = 0;
+  for (const auto& e : r.events) ticks += (e.channel == "ODOSIL_TICK") ? 1 : 0;
+  EXPECT_EQ(ticks, 100);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.back().channel, "ODOSIL_TICK");
+}
+
 }  // namespace
 }  // namespace odosil::plant::test

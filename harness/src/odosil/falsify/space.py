@@ -14,7 +14,8 @@ own bounds.
 each value as the scenario's structure needs it (a phase's effort only if it is a
 traction phase, a curve only in a full3d run), so every point is a scenario the
 scenario schema accepts: every phase ends by its duration (or, ``reversal``, at
-standstill), ``max_duration_s`` covers the phases, the track is longer than the train
+standstill), ``max_duration_s`` covers the phases (and ends the run, scored, where a
+train cannot complete a reversal: ``end_at_max_duration``), the track is longer than the train
 can run in that time, zone maps start at 0 and grow, fault windows are inside the run.
 """
 
@@ -413,6 +414,9 @@ def build_scenario(space: Space, trial: Any, name: str, seed: int) -> dict:
     v0, phases, drive_s, reversals = _draw_driver(d, s)
     max_s = math.ceil(drive_s + reversals * STOP_ALLOWANCE_S + 10.0)
     sc["max_duration_s"] = float(max_s)
+    # a reversal a train cannot complete (no stop on a steep gradient in low adhesion) ends
+    # the run at max_duration_s: scored, not an error (2 of 60 runs of seed 15 were errors)
+    sc["end_at_max_duration"] = True
     v0_mps = v0 / 3.6
     reach_m = v0_mps * max_s + 0.5 * A_BOUND_MPS2 * max_s ** 2
     # A run with a reversal may go back as far as forward: it starts in the middle of a

@@ -279,6 +279,11 @@ SCENARIO = Field("map", "a scenario", REQUIRED, fields={
                   maximum=2**63 - 1),
     "max_duration_s": _f("simulated time after which the run is an error",
                          900.0, minimum=0, exclusive_minimum=True, maximum=1e7),
+    "end_at_max_duration": Field("bool", "the run ends at `max_duration_s` as a finished run "
+                                 "(scored) even where its last phase has not ended; false: "
+                                 "that is an error. `odosil falsify` sets it: a generated "
+                                 "`reversal` a train cannot complete (no stop on a steep "
+                                 "gradient in low adhesion) is a scenario to score too", False),
     "wsp": Field("bool", "wheel slide protection on (false: the brake valves always fill)", True),
     "anti_slip": Field("bool", "traction anti-slip on (false: full torque whatever the slip)",
                        True),
@@ -1072,7 +1077,8 @@ def plant_input(sc: Scenario) -> dict:
                        if d["sensors"]["can"]["faults"] else {})},
             **sf.plant_sensors(d["sensors"], d["max_duration_s"], d["track"]["length_m"]),
         },
-        "switches": {"wsp": d["wsp"], "anti_slip": d["anti_slip"]},
+        "switches": {"wsp": d["wsp"], "anti_slip": d["anti_slip"],
+                     "end_at_max_duration": d["end_at_max_duration"]},
     }
 
 

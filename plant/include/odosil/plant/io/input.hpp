@@ -36,6 +36,10 @@ struct PlantInput {
   std::int64_t seed = 0;
   double cycle_s = 0.01;
   double max_duration_s = 900.0;
+  /// switches.end_at_max_duration: max_duration_s ends the run as a finished one even where the
+  /// last phase has not ended (a generated scenario whose train cannot stop); default false, and
+  /// then reaching it is an error (exit 1).
+  bool end_at_max_duration = false;
   VehicleParams vehicle;
   TrainParams train;
   TrackParams track;
