@@ -5,9 +5,10 @@ firmware before issue #15 (each file says how: INS/GIT containment 0.68 with whe
 absorbed as a scale error, 0.002 with wheels worn inside the tolerance; the falsify-* files
 were found by `odosil falsify` and shrunk, each file says how); every file there is
 run through `odosil run` and must hold for both algorithms; SCMT's speed interval is checked
-too, with its known misses listed. An open-* file would be a violation found on later
-firmware and not yet fixed (its INS/GIT speed miss a strict xfail in KNOWN_SPEED_MISSES);
-none is open today. Marked slow (about 1.5 min)."""
+too, with its known misses listed. An open-* file is a violation found on later firmware
+and not yet fixed, each miss a strict xfail (KNOWN_DISTANCE_MISSES, KNOWN_SPEED_MISSES,
+KNOWN_SCMT_SPEED_MISSES); one is open today, found once generated scenarios that a train
+cannot complete were scored (end_at_max_duration). Marked slow (about 1.5 min)."""
 
 from __future__ import annotations
 
@@ -57,19 +58,33 @@ def test_the_counterexamples_of_issue_15_are_kept():
             "falsify-radar-frames-held-by-a-babble-taken-as-fresh"} <= set(CASES), CASES
 
 
+# Distance misses of open-* files: (case, algorithm) -> reason, each a strict xfail. The
+# issue's promise is that this stays empty; an entry is a known defect, not an exception.
+KNOWN_DISTANCE_MISSES: dict[tuple[str, str], str] = {
+    ("open-sliding-wheels-from-power-up-on-a-runaway-descent", "scmt"):
+        "SCMT takes back a wheel sliding with the others under the WSP on a runaway descent",
+}
+
+
 @pytest.mark.parametrize("case", CASES)
 @pytest.mark.parametrize("algorithm", ("scmt", "ins_git"))
-def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, algorithm):
+def test_safe_interval_contains_the_true_distance_in_every_cycle(results, case, algorithm, request):
+    if (case, algorithm) in KNOWN_DISTANCE_MISSES:
+        request.applymarker(pytest.mark.xfail(strict=True,
+                                              reason=KNOWN_DISTANCE_MISSES[(case, algorithm)]))
     assert results[case][algorithm]["interval"]["containment"] == 1.0, case
 
 
 # KNOWN: open-* files (violations found on later firmware and not yet fixed), each a strict
-# xfail with its reason; none is open now (the last three, r000040, r000058 of the 60-run
+# xfail with its reason; one is open now (before it, none: the last three, r000040, r000058 of the 60-run
 # search and r000127 of the 240-run one, hold since 2c45636 and the rest confirmation, and
 # were renamed falsify-*).
 # (falsify-zupt-narrows-a-dead-reckoned-distance missed in 0.55 % of the cycles from d195d2b
 # until the flank-error bound: it holds since.)
-KNOWN_SPEED_MISSES: set[str] = set()
+KNOWN_SPEED_MISSES: set[str] = {
+    # wheels sliding at power-up taken before their acceleration can be judged (2 cycles)
+    "open-sliding-wheels-from-power-up-on-a-runaway-descent",
+}
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -97,6 +112,8 @@ KNOWN_SCMT_SPEED_MISSES: dict[str, str] = {
     # (wheels 2.79 m/s, train 3.22 m/s at t = 0.05 s, 1 cycle outside): the same class
     "falsify-pitch-run-away-at-rest":
         "SCMT takes two axles sliding together from power-up under a brake",
+    "open-sliding-wheels-from-power-up-on-a-runaway-descent":
+        "SCMT takes wheels sliding from power-up, then one sliding 27 % with the others",
 }
 
 

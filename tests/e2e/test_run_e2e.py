@@ -144,13 +144,16 @@ def test_bench_error_max_duration_before_the_last_phase_exits_3_and_keeps_its_lo
 
 def test_a_reversal_the_train_cannot_complete_is_scored_with_end_at_max_duration(built, tmp_path):
     """Issue #15: a generated scenario whose train cannot stop (a reversal's brake on a
-    40 permille descent at mu 0.02: mu g = 0.20 m/s^2 against gravity's 0.39) never ends its
-    last phase: 2 of the 60 runs of seed 15 were bench errors, checked by nothing. With
-    `end_at_max_duration` the run ends at max_duration_s and is scored (result.json, the
-    intervals' containment); without it, it stays an error (exit 3)."""
+    40 permille descent at mu 0.02, weak trailing brakes: mu g = 0.20 m/s^2 against
+    gravity's 0.39) never ends its last phase: 2 of the 60 runs of seed 15 were bench errors,
+    checked by nothing. With `end_at_max_duration` the run ends at max_duration_s and is
+    scored (result.json with both algorithms, the trace to 20 s, the train faster than at
+    power-up); without it, it stays an error (exit 3). What the scoring shows there is the
+    open counterexample open-sliding-wheels-from-power-up-on-a-runaway-descent (SCMT's
+    distance interval misses; INS/GIT's holds, checked here)."""
     doc = {"name": "runaway-reversal", "seed": 5, "max_duration_s": 20.0,
            "vehicle": {"preset": "hs-bobo"},
-           "train": {"trailing_mass_kg": 300000, "trailing_brake_decel_mps2": 0.9},
+           "train": {"trailing_mass_kg": 300000, "trailing_brake_decel_mps2": 0.05},
            "track": {"length_m": 4000, "gradient": [{"from_m": 0, "permille": -40}],
                      "adhesion": [{"from_m": 0, "mu": 0.02}]},
            "driver": {"initial_speed_kmh": 40,
