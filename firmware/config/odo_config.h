@@ -15,6 +15,8 @@
                                                    INS is specified for) [us] */
 #define ODO_CFG_RADAR_PERIOD_MAX_US  50000U   /**< longest period of RADAR_SPEED (20 Hz, the slowest radar of the
                                                    specification) [us] */
+#define ODO_CFG_BRAKE_HOLD_END_US    2000000U /**< a braking's held speed edge ends after this long without braking
+                                                   (SCMT's acceleration; a WSP's release phases are shorter) [us] */
 #define ODO_CFG_CAN_TX_BUFFER_FRAMES 3U       /**< frames a sender may hold for the bus (its transmit mailboxes): after a
                                                    silence longer than its period bound plus ODO_CFG_CAN_STALE_US, this
                                                    many frames of the stream are not used */

@@ -161,8 +161,9 @@ static odo_status_t odo_read_axles(odo_internal_t *c, uint32_t now, uint32_t dt,
     return out;
 }
 
-/* The INS/GIT step's inputs: the axles as SCMT had them, the receiver's IMU, balise and radar. */
-static void odo_ins_input(const odo_internal_t *c, const scmt_input_t *in, uint32_t now, const odo_output_t *out,
+/* The INS/GIT step's inputs: the axles as SCMT had them, the receiver's IMU, balise and radar,
+   and SCMT's report of the step without its braking hold (scmt_held_report). */
+static void odo_ins_input(const odo_internal_t *c, const scmt_input_t *in, uint32_t now, const odo_report_t *scmt,
                           ins_input_t *ins_in)
 {
     uint32_t i;
@@ -182,7 +183,7 @@ static void odo_ins_input(const odo_internal_t *c, const scmt_input_t *in, uint3
     ins_in->radar_v_mps = c->canrx.radar_v_mps;
     ins_in->radar_age_us = now - c->canrx.radar_rx_us;
     ins_in->dt_us = in->dt_us;
-    ins_in->brake_bound = odo_report_scmt_if_good(&out->report[ODO_ALGO_SCMT], NULL);
+    ins_in->brake_bound = odo_report_scmt_if_good(scmt, NULL);
 }
 
 odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
@@ -191,6 +192,7 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
     odo_status_t r;
     scmt_input_t in;
     ins_input_t ins_in;
+    odo_report_t scmt_unheld;
     uint32_t ss = 0U;
     uint32_t now;
     uint32_t dt;
@@ -224,16 +226,20 @@ odo_status_t odo_step(odo_state_t *st, odo_output_t *out)
     r = scmt_step(&c->scmt, &c->params, &in, rep);
     rc = (rc == ODO_OK) ? r : rc;
     odo_report_scmt_done(rep, rc, ss);
+    scmt_unheld = *rep;
+    scmt_held_report(&c->scmt, rep);
     r = odo_frames_transmit(c->tx_counter, rep, (uint32_t)ODO_ALGO_SCMT);
     rc = odo_report_tx_done(rep, r, rc);
+    scmt_unheld.status = rep->status;
+    scmt_unheld.sensor_status = rep->sensor_status;
 
-    odo_ins_input(c, &in, now, out, &ins_in);
+    odo_ins_input(c, &in, now, &scmt_unheld, &ins_in);
     rep = &out->report[ODO_ALGO_INS_GIT];
     odo_report_clear(rep, ODO_OK, now);
     r = ins_step(&c->ins, &c->params, &ins_in, rep);
     if (r == ODO_OK)
     {
-        ins_unaided_bound(st, accel_ok, odo_report_scmt_if_good(&out->report[ODO_ALGO_SCMT], rep), rep, dt);
+        ins_unaided_bound(st, accel_ok, odo_report_scmt_if_good(&scmt_unheld, rep), rep, dt);
     }
     rep->status = odo_report_ins_status(r, rc);
     rc = (rc == ODO_OK) ? r : rc;

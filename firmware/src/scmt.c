@@ -66,6 +66,11 @@ odo_status_t scmt_init(scmt_state_t *s)
     s->calib_v0 = 0.0f;
     s->calib_e0 = 0.0f;
     s->a_trusted = 0.0f;
+    s->bh_valid = false;
+    s->bh_sign = 0;
+    s->bh_v_mps = 0.0f;
+    s->bh_d_um = 0;
+    s->bh_idle_us = 0U;
     s->dead_reckoning = false;
     s->dr_sign = 0;
     s->dr_both_ways = false;
@@ -363,11 +368,35 @@ static float scmt_creep_mps(float slack_m, const odo_params_t *p)
     return algo_sqrt_upper((2.0f * ODO_CFG_ADHESION_ACCEL_MPS2) * algo_largest_edge_m(slack_m, p));
 }
 
-static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, float slack_m,
-                             const odo_params_t *p)
+/* The accelerations dead reckoning admits this step: [*lo, *hi] about *a_used (the calibrated
+   accelerometer within its uncertainty; without one, every acceleration a train can have). */
+static void scmt_dr_rates(const scmt_state_t *s, const scmt_input_t *in, float *a_used_out, float *lo, float *hi)
 {
     float a_used = s->a_trusted;
     float a_unc = ODO_CFG_ACC_UNC_NOIMU_MPS2;
+    if (in->imu_ok)
+    {
+        a_used = in->accel_x_mps2 - s->a_offset;
+        a_unc = s->offset_valid ? (ODO_CFG_ACC_UNC_IMU_MPS2 + s->offset_unc)
+                                : (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
+    }
+    *lo = a_used - a_unc;
+    *hi = a_used + a_unc;
+    if (!in->imu_ok)
+    {
+        /* without an accelerometer a_used is the last wheel acceleration, which may be that
+           of a sliding (or re-adhering) wheel: the bounds take every acceleration a train can
+           have, within the adhesion bound, whatever a_used says */
+        *lo = algo_minf(*lo, -ODO_CFG_ADHESION_ACCEL_MPS2);
+        *hi = algo_maxf(*hi, ODO_CFG_ADHESION_ACCEL_MPS2);
+    }
+    *a_used_out = a_used;
+}
+
+static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, float slack_m,
+                             const odo_params_t *p)
+{
+    float a_used;
     float lo_rate;
     float hi_rate;
     const float v0 = s->v_est;
@@ -377,26 +406,14 @@ static void scmt_dead_reckon(scmt_state_t *s, const scmt_input_t *in, float dt, 
     float total;
     int64_t whole;
     uint32_t i;
+    scmt_dr_rates(s, in, &a_used, &lo_rate, &hi_rate);
     if (in->imu_ok)
     {
-        a_used = in->accel_x_mps2 - s->a_offset;
-        a_unc = s->offset_valid ? (ODO_CFG_ACC_UNC_IMU_MPS2 + s->offset_unc)
-                                : (ODO_CFG_ACC_UNC_IMU_MPS2 + ODO_CFG_IMU_GATE_MPS2);
         s->age_us = in->imu_age_us;
     }
     else
     {
         s->age_us = ((0xFFFFFFFFU - s->age_us) > in->dt_us) ? (s->age_us + in->dt_us) : 0xFFFFFFFFU;
-    }
-    lo_rate = a_used - a_unc;
-    hi_rate = a_used + a_unc;
-    if (!in->imu_ok)
-    {
-        /* without an accelerometer a_used is the last wheel acceleration, which may be that
-           of a sliding (or re-adhering) wheel: the bounds take every acceleration a train can
-           have, within the adhesion bound, whatever a_used says */
-        lo_rate = algo_minf(lo_rate, -ODO_CFG_ADHESION_ACCEL_MPS2);
-        hi_rate = algo_maxf(hi_rate, ODO_CFG_ADHESION_ACCEL_MPS2);
     }
     s->v_est += a_used * dt;
     s->v_min += lo_rate * dt;
@@ -621,6 +638,86 @@ static void scmt_report(scmt_state_t *s, const odo_params_t *p, const scmt_input
     r->mode = s->mode;
 }
 
+/* A braking that SCMT dead-reckons through (an axle refused as sliding) is one in which the
+   axles may slide together: an axle it takes back while the braking lasts is judged only by its
+   acceleration against the accelerometer and by the carried interval, which a wheel sliding at
+   a steady ratio under the WSP passes (falsify run r000055 of seed 15 on 0850df0: an emergency
+   brake at power-up at 68 m/s on mu 0.032, an axle taken back 6.1 m/s under the train;
+   open-sliding-wheels-from-power-up-on-a-runaway-descent: one taken back 27 % under it, and the
+   distance interval then missed the truth). Under a brake a wheel can only under-read, so the
+   speed edge in the direction of travel that dead reckoning reached is held on with the dead
+   reckoning's rates while the braking lasts, and the distance edge with it: no wheel taken
+   back lowers them (scmt_held_report). It ends when SCMT has not seen the braking for
+   ODO_CFG_BRAKE_HOLD_END_US, at rest taken, or when the estimate has changed direction; what
+   the held distance edge had gained is then kept in the interval. INS/GIT joins SCMT's report
+   without the hold (odo.c): its accuracy in a WSP braking rests on its own filter (the held
+   edge made its half-width ratio 1.107 on degraded-braking-200). */
+static void scmt_brake_hold(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, bool all_still,
+                            float dt, float slack)
+{
+    /* Before the accelerometer's offset is calibrated, SCMT's acceleration in measured mode is
+       the wheel's: a wheel re-adhering under the WSP accelerates while the brake still acts
+       (+1.6 m/s^2 for 2 s on the runaway descent, the train at +0.32), so there the braking is
+       over only once the raw specific force drives the train beyond the largest offset */
+    bool braking = scmt_braking(s, in);
+    if (in->imu_ok && (!s->offset_valid) && s->bh_valid)
+    {
+        braking = (((float)s->bh_sign * in->accel_x_mps2) <= (ODO_CFG_ACC_OFFSET_MAX_MPS2 + ODO_CFG_STILL_ACCEL_MPS2));
+    }
+    const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
+    const int64_t dmax_now = (s->d_est_um + s->under_um) + edge;
+    const int64_t dmin_now = (s->d_est_um - s->over_um) - edge;
+    if (!s->bh_valid)
+    {
+        if (s->dead_reckoning && braking && (s->dr_sign != 0))
+        {
+            s->bh_valid = true;
+            s->bh_sign = s->dr_sign;
+            s->bh_v_mps = (s->dr_sign > 0) ? s->v_max : s->v_min;
+            s->bh_d_um = (s->dr_sign > 0) ? dmax_now : dmin_now;
+            s->bh_idle_us = 0U;
+        }
+    }
+    else
+    {
+        float a_used;
+        float lo;
+        float hi;
+        const float v0 = s->bh_v_mps;
+        s->bh_idle_us = braking ? 0U : (((0xFFFFFFFFU - s->bh_idle_us) > in->dt_us) ? (s->bh_idle_us + in->dt_us)
+                                                                                      : 0xFFFFFFFFU);
+        scmt_dr_rates(s, in, &a_used, &lo, &hi);
+        if (s->bh_sign > 0)
+        {
+            s->bh_v_mps = algo_minf(algo_maxf(s->bh_v_mps + (hi * dt), s->v_max), ODO_CFG_V_MAX_MPS);
+            s->bh_d_um += algo_ceil_um(algo_maxf(0.0f, (0.5f * (v0 + s->bh_v_mps)) * dt));
+        }
+        else
+        {
+            s->bh_v_mps = algo_maxf(algo_minf(s->bh_v_mps + (lo * dt), s->v_min), -ODO_CFG_V_MAX_MPS);
+            s->bh_d_um -= algo_ceil_um(algo_maxf(0.0f, (-0.5f * (v0 + s->bh_v_mps)) * dt));
+        }
+        if ((s->bh_idle_us >= ODO_CFG_BRAKE_HOLD_END_US) || ((!s->dead_reckoning) && all_still) ||
+            (((float)s->bh_sign * s->v_est) < 0.0f))
+        {
+            /* the distance the held edge allowed for stays in the interval */
+            if ((s->bh_sign > 0) && (s->bh_d_um > dmax_now))
+            {
+                s->under_um += s->bh_d_um - dmax_now;
+            }
+            else if ((s->bh_sign < 0) && (s->bh_d_um < dmin_now))
+            {
+                s->over_um += dmin_now - s->bh_d_um;
+            }
+            else
+            {
+                /* nothing gained */
+            }
+            s->bh_valid = false;
+        }
+    }
+}
+
 odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, odo_report_t *r)
 {
     uint32_t st[ODO_TACHO_MAX] = {0U, 0U};
@@ -686,6 +783,25 @@ odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_
         scmt_dead_reckon(s, in, dt, slack, p);
     }
 
+    scmt_brake_hold(s, p, in, all_still, dt, slack);
     scmt_report(s, p, in, st, cred, disagree, all_still, slack, len, r);
     return ODO_OK;
 }
+
+void scmt_held_report(const scmt_state_t *s, odo_report_t *r)
+{
+    if (s->bh_valid)
+    {
+        if (s->bh_sign > 0)
+        {
+            r->v_max_mps = algo_maxf(r->v_max_mps, s->bh_v_mps);
+            r->d_max_um = algo_max64(r->d_max_um, s->bh_d_um);
+        }
+        else
+        {
+            r->v_min_mps = algo_minf(r->v_min_mps, s->bh_v_mps);
+            r->d_min_um = algo_min64(r->d_min_um, s->bh_d_um);
+        }
+    }
+}
+

@@ -20,5 +20,8 @@ odo_status_t scmt_init(scmt_state_t *s);
 
 /** One step. Fills every field of `r` except status, timestamp and the CAN/IMU status bits. ODO_OK or ODO_E_NULL / ODO_E_PARAM_RANGE. */
 odo_status_t scmt_step(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, odo_report_t *r);
+/** SCMT's report r of this step (from scmt_step) with, while a braking's dead-reckoned edges are
+    held (scmt_brake_hold), those edges of speed and distance in the direction of travel. */
+void scmt_held_report(const scmt_state_t *s, odo_report_t *r);
 
 #endif

@@ -60,10 +60,9 @@ def test_the_counterexamples_of_issue_15_are_kept():
 
 # Distance misses of open-* files: (case, algorithm) -> reason, each a strict xfail. The
 # issue's promise is that this stays empty; an entry is a known defect, not an exception.
-KNOWN_DISTANCE_MISSES: dict[tuple[str, str], str] = {
-    ("open-sliding-wheels-from-power-up-on-a-runaway-descent", "scmt"):
-        "SCMT takes back a wheel sliding with the others under the WSP on a runaway descent",
-}
+# (SCMT on open-sliding-wheels-from-power-up-on-a-runaway-descent: 504 cycles out until
+# SCMT's braking hold, scmt_brake_hold; it holds since.)
+KNOWN_DISTANCE_MISSES: dict[tuple[str, str], str] = {}
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -112,8 +111,10 @@ KNOWN_SCMT_SPEED_MISSES: dict[str, str] = {
     # (wheels 2.79 m/s, train 3.22 m/s at t = 0.05 s, 1 cycle outside): the same class
     "falsify-pitch-run-away-at-rest":
         "SCMT takes two axles sliding together from power-up under a brake",
+    # the first cycles' sliding wheels taken before their acceleration is judged (30 cycles,
+    # in the first 0.32 s; 610 before SCMT's braking hold)
     "open-sliding-wheels-from-power-up-on-a-runaway-descent":
-        "SCMT takes wheels sliding from power-up, then one sliding 27 % with the others",
+        "SCMT takes wheels sliding from power-up before their acceleration can be judged",
 }
 
 

@@ -148,9 +148,9 @@ def test_a_reversal_the_train_cannot_complete_is_scored_with_end_at_max_duration
     gravity's 0.39) never ends its last phase: 2 of the 60 runs of seed 15 were bench errors,
     checked by nothing. With `end_at_max_duration` the run ends at max_duration_s and is
     scored (result.json with both algorithms, the trace to 20 s, the train faster than at
-    power-up); without it, it stays an error (exit 3). What the scoring shows there is the
-    open counterexample open-sliding-wheels-from-power-up-on-a-runaway-descent (SCMT's
-    distance interval misses; INS/GIT's holds, checked here)."""
+    power-up); without it, it stays an error (exit 3). What the scoring showed there is the
+    counterexample open-sliding-wheels-from-power-up-on-a-runaway-descent (SCMT's distance
+    interval missed until SCMT's braking hold; INS/GIT's holds, checked here)."""
     doc = {"name": "runaway-reversal", "seed": 5, "max_duration_s": 20.0,
            "vehicle": {"preset": "hs-bobo"},
            "train": {"trailing_mass_kg": 300000, "trailing_brake_decel_mps2": 0.05},

@@ -12,7 +12,7 @@
 
 #define L_TRUE 0.0036128315516282622
 
-typedef enum { SLIP_NONE, SLIDE_AXLE1, SLIP_AXLE0, LOCK_BOTH, LOCK_BOTH_CREEP, SAWTOOTH_BOTH_THEN_LOCK, SLIDE_BOTH_THEN_LOCK, NOISE_BURST_THEN_LOCK } fault_t;
+typedef enum { SLIP_NONE, SLIDE_AXLE1, SLIP_AXLE0, LOCK_BOTH, LOCK_BOTH_CREEP, SAWTOOTH_BOTH_THEN_LOCK, SLIDE_BOTH_THEN_LOCK, NOISE_BURST_THEN_LOCK, WSP_BOTH_STEADY } fault_t;
 
 typedef struct
 {
@@ -109,6 +109,14 @@ static void run(scen_t *sc, double duration_s)
                     target = (tb < 2.0) ? v : ((tb < 2.3) ? (v - 1.5 * (tb - 2.0)) : 0.0);
                 }
                 if ((sc->fault == NOISE_BURST_THEN_LOCK) && (phase == 2) && ((((double)t * 1e-6) - t_brake) >= 2.03)) target = 0.0;
+                /* both axles under a WSP from 1 s into the braking: a slide to 60 % of the
+                   train's speed (refused), then back to a steady 85 % that decelerates with the
+                   train (0.68 against 0.8 m/s^2: inside every acceleration check) */
+                if ((sc->fault == WSP_BOTH_STEADY) && (phase == 2))
+                {
+                    const double tb = ((double)t * 1e-6) - t_brake;
+                    target = (tb < 1.0) ? v : ((tb < 1.3) ? 0.6 * v : 0.85 * v);
+                }
                 if ((sc->fault == SAWTOOTH_BOTH_THEN_LOCK) && (phase == 1)) target = v + 0.6 * fmod(((double)t * 1e-6) + (0.25 * j), 0.5);
                 /* locked but creeping at 2 cm/s (an edge every 0.18 s): reads ~0, not at rest */
                 if ((sc->fault == LOCK_BOTH_CREEP) && (phase == 2)) target = 0.02;
@@ -329,6 +337,21 @@ static void test_scmt_locked_wheels_sliding_down_a_gradient_are_not_rest(void **
 /* Power-up at 55.5 m/s (200 km/h): the first report knows no speed. Its speed interval must
    contain the true speed, it carries ODO_MODE_NO_MOTION_DATA, and no later report does; the
    unknown initial speed must not look like a wheel acceleration (no slip, no dead reckoning). */
+/* Requirement (issue #15): under a brake a wheel can only under-read, so an axle taken back in
+   a braking that SCMT dead-reckoned through does not lower the speed edge in the direction of
+   travel (scmt_brake_hold). Regression (falsify r000055 of seed 15 on 0850df0, and the runaway
+   counterexample): both axles sliding together at a steady ratio pass the acceleration checks,
+   were taken back, and the interval closed on them 15 % under the train. */
+static void test_scmt_an_axle_taken_back_in_a_braking_does_not_lower_the_upper_speed_edge(void **s)
+{
+    scen_t sc = {0.0, 0.8, 25.0, 10.0, 0.8, 0.0, WSP_BOTH_STEADY, 1, .contained_all = 0};
+    (void)s;
+    run(&sc, 75.0);
+    assert_true(sc.modes_seen & ODO_MODE_DEAD_RECKONING);
+    assert_true(sc.speed_contained_strict);
+    assert_true(sc.contained_all);
+}
+
 static void test_scmt_powerup_while_moving_reports_no_motion_data_and_honest_interval(void **s)
 {
     scen_t sc = {55.5, 0.0, 55.5, 5.0, 0.8, 0.0, SLIP_NONE, 1, .contained_all = 0};
@@ -399,6 +422,7 @@ int main(void)
         cmocka_unit_test(test_scmt_dead_reckoning_after_a_backward_noise_burst_keeps_the_direction),
         cmocka_unit_test(test_scmt_locked_axles_reading_zero_are_not_taken_for_rest_while_sliding),
         cmocka_unit_test(test_scmt_locked_wheels_sliding_down_a_gradient_are_not_rest),
+        cmocka_unit_test(test_scmt_an_axle_taken_back_in_a_braking_does_not_lower_the_upper_speed_edge),
         cmocka_unit_test(test_scmt_powerup_while_moving_reports_no_motion_data_and_honest_interval),
         cmocka_unit_test(test_scmt_standstill_without_edges_interval_stays_within_initial_plus_one_edge),
     };

@@ -417,6 +417,11 @@ typedef struct
                                    one against dr_sign was clamped at 0) */
     uint32_t recover_n[ODO_TACHO_MAX]; /**< consecutive credible steps while dead reckoning */
     uint32_t still_n;         /**< consecutive steps that look like standstill in dead reckoning */
+    bool     bh_valid;        /**< a braking's dead-reckoned speed edge is held (scmt_brake_hold) */
+    int32_t  bh_sign;         /**< direction of motion when it began (+1/-1) */
+    float    bh_v_mps;        /**< that edge, in that direction: no wheel taken back lowers it [m/s] */
+    int64_t  bh_d_um;         /**< the distance edge carried by it [um] */
+    uint32_t bh_idle_us;      /**< time since SCMT last saw the braking [us] */
     bool     measured;        /**< an axle has measured a speed (or standstill) since power-up */
     uint32_t age_us;
     int32_t  last_axle;       /**< axle used at the last step, -1 none */

@@ -17,3 +17,10 @@ sensors:
     - {wheelset: 0, pulses_per_rev: 100}
     - {wheelset: 3, pulses_per_rev: 100}
   imu: {rate_hz: 100}
+expected:
+  scmt:
+    verdict: fail
+    figures: [interval.max_halfwidth_ratio]
+    reason: "SCMT holds the speed and distance edges it dead-reckoned through the braking
+      while the braking lasts (a wheel taken back may slide with the others): its interval
+      is 1.13 times the half-width limit here (issue #15, scmt_brake_hold)"

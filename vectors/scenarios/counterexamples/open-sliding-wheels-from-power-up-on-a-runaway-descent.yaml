@@ -12,7 +12,9 @@
 #   in 2 cycles (0.05 s); its distance interval holds.
 # Two classes: wheels taken at power-up before their acceleration can be judged, and SCMT
 # taking back a wheel that slides with the others (the known SCMT class, here breaking the
-# distance too). Strict xfails in tests/e2e/test_counterexamples.py.
+# distance too). The second is fixed (SCMT's braking hold, scmt_brake_hold: SCMT's distance
+# interval holds, its speed interval misses 30 cycles, all in the first 0.32 s); the first is
+# open: strict xfails in tests/e2e/test_counterexamples.py (SCMT and INS/GIT speed).
 name: open-sliding-wheels-from-power-up-on-a-runaway-descent
 seed: 5
 max_duration_s: 20.0
