@@ -664,17 +664,16 @@ static void scmt_brake_hold(scmt_state_t *s, const odo_params_t *p, const scmt_i
     {
         braking = (((float)s->bh_sign * in->accel_x_mps2) <= (ODO_CFG_ACC_OFFSET_MAX_MPS2 + ODO_CFG_STILL_ACCEL_MPS2));
     }
-    const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
-    const int64_t dmax_now = (s->d_est_um + s->under_um) + edge;
-    const int64_t dmin_now = (s->d_est_um - s->over_um) - edge;
     if (!s->bh_valid)
     {
         if (s->dead_reckoning && braking && (s->dr_sign != 0))
         {
+            /* the report's distance edge of this step (scmt_report) */
+            const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
             s->bh_valid = true;
             s->bh_sign = s->dr_sign;
             s->bh_v_mps = (s->dr_sign > 0) ? s->v_max : s->v_min;
-            s->bh_d_um = (s->dr_sign > 0) ? dmax_now : dmin_now;
+            s->bh_d_um = (s->dr_sign > 0) ? ((s->d_est_um + s->under_um) + edge) : ((s->d_est_um - s->over_um) - edge);
             s->bh_idle_us = 0U;
         }
     }
@@ -701,6 +700,9 @@ static void scmt_brake_hold(scmt_state_t *s, const odo_params_t *p, const scmt_i
             (((float)s->bh_sign * s->v_est) < 0.0f))
         {
             /* the distance the held edge allowed for stays in the interval */
+            const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
+            const int64_t dmax_now = (s->d_est_um + s->under_um) + edge;
+            const int64_t dmin_now = (s->d_est_um - s->over_um) - edge;
             if ((s->bh_sign > 0) && (s->bh_d_um > dmax_now))
             {
                 s->under_um += s->bh_d_um - dmax_now;
