@@ -567,6 +567,17 @@ static void scmt_dr_step(scmt_state_t *s, const odo_params_t *p, const scmt_inpu
 
 /* The report of the step: mode bits, the axles' status, standstill and direction, and the
    intervals (with the creep the other way of a dead reckoning that may have come to rest). */
+/* The distance interval SCMT reports: the estimate less the over-reading, plus the under-reading,
+   each widened by one edge and two flank errors of the largest wheel the diameter tolerance
+   admits (the wheel may have moved up to one edge since its newest edge, either way, and the
+   edges at both ends of the count are each off by up to flank_m). */
+static void scmt_distance_edges(const scmt_state_t *s, const odo_params_t *p, float slack, int64_t *lo, int64_t *hi)
+{
+    const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
+    *lo = (s->d_est_um - s->over_um) - edge;
+    *hi = (s->d_est_um + s->under_um) + edge;
+}
+
 static void scmt_report(scmt_state_t *s, const odo_params_t *p, const scmt_input_t *in, uint32_t st[ODO_TACHO_MAX],
                         const bool cred[ODO_TACHO_MAX], bool disagree, bool all_still, float slack, float len,
                         odo_report_t *r)
@@ -602,11 +613,7 @@ static void scmt_report(scmt_state_t *s, const odo_params_t *p, const scmt_input
     s->status = (st[0] | (st[1] << 8U)) | (disagree ? ODO_SS_AXLES_DISAGREE : 0U);
 
     r->d_est_um = s->d_est_um;
-    /* the wheel may have moved up to one edge since its newest edge, either way, and the edges
-       at both ends of the count are each off by up to flank_m: one edge and two flank errors
-       of the largest wheel the diameter tolerance admits */
-    r->d_min_um = s->d_est_um - s->over_um - algo_ceil_um(algo_largest_edge_m(slack, p));
-    r->d_max_um = s->d_est_um + s->under_um + algo_ceil_um(algo_largest_edge_m(slack, p));
+    scmt_distance_edges(s, p, slack, &r->d_min_um, &r->d_max_um);
     r->v_est_mps = s->v_est;
     r->v_min_mps = algo_minf(s->v_min, s->v_est);
     r->v_max_mps = algo_maxf(s->v_max, s->v_est);
@@ -668,12 +675,14 @@ static void scmt_brake_hold(scmt_state_t *s, const odo_params_t *p, const scmt_i
     {
         if (s->dead_reckoning && braking && (s->dr_sign != 0))
         {
-            /* the report's distance edge of this step (scmt_report) */
-            const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
+            /* from the report's distance edge of this step */
+            int64_t dmin_now;
+            int64_t dmax_now;
+            scmt_distance_edges(s, p, slack, &dmin_now, &dmax_now);
             s->bh_valid = true;
             s->bh_sign = s->dr_sign;
             s->bh_v_mps = (s->dr_sign > 0) ? s->v_max : s->v_min;
-            s->bh_d_um = (s->dr_sign > 0) ? ((s->d_est_um + s->under_um) + edge) : ((s->d_est_um - s->over_um) - edge);
+            s->bh_d_um = (s->dr_sign > 0) ? dmax_now : dmin_now;
             s->bh_idle_us = 0U;
         }
     }
@@ -700,9 +709,9 @@ static void scmt_brake_hold(scmt_state_t *s, const odo_params_t *p, const scmt_i
             (((float)s->bh_sign * s->v_est) < 0.0f))
         {
             /* the distance the held edge allowed for stays in the interval */
-            const int64_t edge = algo_ceil_um(algo_largest_edge_m(slack, p));
-            const int64_t dmax_now = (s->d_est_um + s->under_um) + edge;
-            const int64_t dmin_now = (s->d_est_um - s->over_um) - edge;
+            int64_t dmin_now;
+            int64_t dmax_now;
+            scmt_distance_edges(s, p, slack, &dmin_now, &dmax_now);
             if ((s->bh_sign > 0) && (s->bh_d_um > dmax_now))
             {
                 s->under_um += s->bh_d_um - dmax_now;
